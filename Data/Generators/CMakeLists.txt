@@ -1,0 +1,6 @@
+set(classes
+  vtkAdaptiveVolumePresets
+  vtkMarschnerLobbSource)
+
+vtk_module_add_module(AdaptiveVolume::Data
+  CLASSES ${classes})

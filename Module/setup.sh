@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what the build needs (Debian packages; nothing when all are there), then configures
+# (once) and builds (incrementally) into $AVR_BUILD_DIR (default: build/ in the checkout).
+# Sourced by Examples/run-demo.sh and Testing/run-tests.sh.
+set -euo pipefail
+
+avr_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+avr_build=${AVR_BUILD_DIR:-$avr_root/build}
+
+# Debian 12: VTK 9.1 SDK and Python bindings, GLM, the build tools, and for the tests Xvfb with
+# Mesa's software OpenGL.
+avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-numpy
+  xvfb xauth libgl1-mesa-dri)
+avr_missing=()
+for p in "${avr_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || avr_missing+=("$p")
+done
+if ((${#avr_missing[@]})); then
+  echo "-- installing: ${avr_missing[*]}"
+  avr_sudo=""
+  [ "$(id -u)" = 0 ] || avr_sudo=sudo
+  $avr_sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $avr_sudo apt-get install -y -qq "${avr_missing[@]}" >/dev/null
+fi
+
+if [ ! -f "$avr_build/CMakeCache.txt" ]; then
+  # Debian's VTK is wrapped for /usr/bin/python3, whatever python3 comes first on PATH.
+  cmake -S "$avr_root" -B "$avr_build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
+fi
+cmake --build "$avr_build" -- -j2

@@ -1,0 +1,12 @@
+add_library(AdaptiveVolumeCore OBJECT
+  avrConstants.h
+  avrIntegrator.cxx
+  avrIntegrator.h
+  avrModel.cxx
+  avrModel.h
+  avrReference.cxx)
+set_target_properties(AdaptiveVolumeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(AdaptiveVolumeCore PUBLIC cxx_std_17)
+target_include_directories(AdaptiveVolumeCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(AdaptiveVolumeCore PUBLIC glm::glm)

@@ -1,0 +1,72 @@
+// The ray integrators of the emission-absorption integral
+//   I_rgb = int C(s(t)) tau(s(t)) T(t) dt,  T(t) = exp(-int_t0^t tau),  I_a = 1 - T(t1),
+// evaluated over a Scene along a Ray. Each returns its answer, its own error estimate and its
+// cost, as QUADPACK's routines do.
+#ifndef avrIntegrator_h
+#define avrIntegrator_h
+
+#include "avrModel.h"
+
+#include <string>
+
+namespace avr
+{
+
+enum class Method
+{
+  Riemann,   // fixed step, exponential form per step
+  Coupled,   // adaptive Simpson; the outer step restarts at each inner step
+  Decoupled, // adaptive Simpson; the outer step keeps its own size
+  Reference  // cell-face and breakpoint splitting, Gauss-Legendre panels: certified
+};
+
+enum class ErrorControl
+{
+  Budget, // ours: per-ray budget on the transmittance-weighted error, with the guard
+  Paper   // the slides as published: a per-step tolerance that follows the step size
+};
+
+enum class RiemannPlacement
+{
+  Midpoint, // samples at step midpoints, last step clipped to the exit
+  Stock     // as VTK's GPU ray caster: first sample one step in, every step full length
+};
+
+/// Lengths are world lengths here; the VTK adapter converts from voxel units.
+struct Settings
+{
+  Method IntegrationMethod = Method::Coupled;
+  ErrorControl Control = ErrorControl::Budget;
+  RiemannPlacement Placement = RiemannPlacement::Midpoint;
+  double Tolerance = 0.005;
+  double InitialStep = 0.5;
+  double MinStep = 0.1;
+  double MaxStep = 2.0;
+  double RiemannStep = 0.5;
+  double ReferenceTolerance = 1e-7;
+  int MaxStepsPerRay = 1000000;
+};
+
+/// Empty when the settings are usable, else what is wrong with them.
+std::string Validate(const Settings& settings);
+
+struct RayResult
+{
+  glm::dvec4 Rgba{ 0.0 };      // premultiplied colour, alpha = 1 - T(t1)
+  double ErrorEstimate = 0.0;  // the integrator's own bound on the error of any channel
+  int Evaluations = 0;         // integrand evaluations (scalar sample + transfer functions)
+  int Steps = 0;               // steps tried, accepted or not
+  int Rejections = 0;          // steps refused by the error test or the guard
+  bool Truncated = false;      // stopped at MaxStepsPerRay
+};
+
+RayResult IntegrateRiemann(const Scene& scene, const Ray& ray, const Settings& settings);
+RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& settings);
+RayResult IntegrateReference(const Scene& scene, const Ray& ray, const Settings& settings);
+
+/// Dispatches on settings.IntegrationMethod.
+RayResult IntegrateRay(const Scene& scene, const Ray& ray, const Settings& settings);
+
+} // namespace avr
+
+#endif

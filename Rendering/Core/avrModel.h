@@ -1,0 +1,173 @@
+// The emission-absorption model both integrators evaluate: a scalar grid, its transfer
+// functions, and a ray through them. Plain C++17 and GLM, no VTK types, so that it can be
+// tested alone and read beside the GLSL.
+#ifndef avrModel_h
+#define avrModel_h
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace avr
+{
+
+/// Bounds of the scalar and of its rate of change over a box of cells.
+struct BlockRange
+{
+  double MinScalar;
+  double MaxScalar;
+  double MaxSlope; // bound on |ds/dt| along any unit-speed world-space line
+};
+
+/// A scalar field on a regular grid, with trilinear (or nearest) reconstruction.
+/// Non-finite samples are stored as NaN; any cell touching one is transparent.
+class Volume
+{
+public:
+  /// Copies the scalars; \p dims counts points per axis (>= 1 each).
+  bool Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
+    std::vector<double> scalars, bool nearest, std::string* error);
+
+  const glm::ivec3& GetDimensions() const { return this->Dims; }
+  const glm::dvec3& GetOrigin() const { return this->Origin; }
+  const glm::dvec3& GetSpacing() const { return this->Spacing; }
+  bool GetNearest() const { return this->Nearest; }
+  double GetVoxelSize() const; // the smallest spacing: the length of one "voxel unit"
+
+  /// World-space box that rays are clipped to. An axis with one point has a slab one spacing
+  /// thick centred on it, so that a single slice still renders.
+  glm::dvec3 GetBoundsMin() const { return this->BoundsMin; }
+  glm::dvec3 GetBoundsMax() const { return this->BoundsMax; }
+
+  /// Continuous index coordinates of a world point (point i sits at index i).
+  glm::dvec3 WorldToIndex(const glm::dvec3& world) const
+  {
+    return (world - this->Origin) / this->Spacing;
+  }
+
+  /// The reconstructed scalar at continuous index coordinates (clamped to the grid).
+  double Sample(const glm::dvec3& index) const;
+
+  /// The point value at integer index \p ijk.
+  double Point(const glm::ivec3& ijk) const
+  {
+    return this->Scalars[(static_cast<size_t>(ijk.z) * this->Dims.y + ijk.y) * this->Dims.x + ijk.x];
+  }
+
+  /// Min-max grid over blocks of AVR_BLOCK_CELLS^3 cells.
+  const glm::ivec3& GetBlockCount() const { return this->BlockCount; }
+  const BlockRange& GetBlock(const glm::ivec3& b) const
+  {
+    return this->Blocks[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
+  }
+  /// Union of the ranges of the blocks overlapping the index-space box [lo, hi].
+  BlockRange GetRange(const glm::dvec3& lo, const glm::dvec3& hi) const;
+
+private:
+  void BuildBlocks();
+
+  glm::ivec3 Dims{ 0 };
+  glm::dvec3 Origin{ 0.0 };
+  glm::dvec3 Spacing{ 1.0 };
+  glm::dvec3 BoundsMin{ 0.0 };
+  glm::dvec3 BoundsMax{ 0.0 };
+  bool Nearest = false;
+  std::vector<double> Scalars;
+  glm::ivec3 BlockCount{ 0 };
+  std::vector<BlockRange> Blocks;
+};
+
+/// Piecewise-linear transfer functions: opacity alpha(s) and colour C(s), and the extinction
+/// tau(s) = -ln(1 - min(alpha, AVR_ALPHA_MAX)) / u they define.
+class TransferFunction
+{
+public:
+  struct Node
+  {
+    double X;
+    glm::dvec3 Value; // opacity nodes use Value.x only
+  };
+
+  /// Nodes must be sorted by X (ties allowed: a jump). With clamping off a function is zero
+  /// outside its nodes' range, as in VTK.
+  bool Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color,
+    bool clampColor, double unitDistance, std::string* error);
+
+  double Opacity(double s) const;
+  double Tau(double s) const; // 0 for NaN: non-finite data is transparent
+  glm::dvec3 Color(double s) const;
+
+  /// Largest opacity over the scalar interval [lo, hi].
+  double MaxOpacity(double lo, double hi) const;
+
+  /// Scalars where the integrand may fail to be smooth: the nodes of either function and where
+  /// the opacity crosses AVR_ALPHA_MAX, less those with zero opacity on both sides. Sorted.
+  const std::vector<double>& GetBreakpoints() const { return this->Breakpoints; }
+
+  /// True if a breakpoint lies in the open interval (lo, hi).
+  bool HasBreakpointIn(double lo, double hi) const;
+
+  /// True if a breakpoint lies in (lo, hi) but outside [seenLo, seenHi]: the possible scalar
+  /// range of a step reaches a feature its samples do not show. With seenLo > seenHi (nothing
+  /// seen), true for any breakpoint in (lo, hi).
+  bool HasUnseenBreakpoint(double lo, double hi, double seenLo, double seenHi) const;
+
+private:
+  static double Evaluate1(const std::vector<Node>& nodes, bool clamp, double s);
+  static glm::dvec3 Evaluate3(const std::vector<Node>& nodes, bool clamp, double s);
+
+  std::vector<Node> OpacityNodes;
+  std::vector<Node> ColorNodes;
+  bool ClampOpacity = true;
+  bool ClampColor = true;
+  double UnitDistance = 1.0;
+  std::vector<double> Breakpoints;
+};
+
+/// A ray clipped to the volume: world point Origin + t * Direction (unit length) for t in
+/// [T0, T1], and the same line in index coordinates for sampling.
+struct Ray
+{
+  glm::dvec3 Origin;
+  glm::dvec3 Direction;
+  double T0 = 0.0;
+  double T1 = 0.0;
+  glm::dvec3 IndexOrigin;
+  glm::dvec3 IndexDirection;
+
+  double Length() const { return this->T1 - this->T0; }
+  glm::dvec3 IndexAt(double t) const { return this->IndexOrigin + t * this->IndexDirection; }
+};
+
+/// Clips origin + t * direction, t >= 0, to the volume's bounds. Returns false (and an empty
+/// ray) if it misses; the direction is normalised (it must be non-zero and finite).
+bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& direction, Ray& ray);
+
+/// What one evaluation of the integrand gives: the scalar, its extinction and colour.
+struct Sample
+{
+  double Scalar;
+  double Tau;
+  glm::dvec3 Color;
+};
+
+/// The field and transfer functions a ray is integrated through.
+struct Scene
+{
+  const Volume* Field = nullptr;
+  const TransferFunction* Transfer = nullptr;
+
+  Sample Evaluate(const Ray& ray, double t) const
+  {
+    Sample s;
+    s.Scalar = this->Field->Sample(ray.IndexAt(t));
+    s.Tau = this->Transfer->Tau(s.Scalar);
+    s.Color = this->Transfer->Color(s.Scalar);
+    return s;
+  }
+};
+
+} // namespace avr
+
+#endif

@@ -1,0 +1,99 @@
+#include "vtkAdaptiveVolumeImageComparison.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkAdaptiveVolumeImageComparison);
+
+//------------------------------------------------------------------------------
+bool vtkAdaptiveVolumeImageComparison::Compare(
+  vtkImageData* image, vtkImageData* reference, double tolerance)
+{
+  this->CoveredPixels = 0;
+  std::fill(this->FractionAbove, this->FractionAbove + 4, 0.0);
+  std::fill(this->MaxError, this->MaxError + 4, 0.0);
+  std::fill(this->MeanError, this->MeanError + 4, 0.0);
+  this->FractionWithin = 0.0;
+  this->Tolerance = tolerance;
+  if (!image || !reference)
+  {
+    vtkErrorMacro(<< "Compare needs an image and a reference.");
+    return false;
+  }
+  int a[3], b[3];
+  image->GetDimensions(a);
+  reference->GetDimensions(b);
+  if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2])
+  {
+    vtkErrorMacro(<< "The images differ in size: " << a[0] << " x " << a[1] << " x " << a[2]
+                  << " against " << b[0] << " x " << b[1] << " x " << b[2] << ".");
+    return false;
+  }
+  vtkDataArray* x = image->GetPointData()->GetScalars();
+  vtkDataArray* y = reference->GetPointData()->GetScalars();
+  if (!x || !y || x->GetNumberOfComponents() != 4 || y->GetNumberOfComponents() != 4)
+  {
+    vtkErrorMacro(<< "Both images need four-component (RGBA) point scalars.");
+    return false;
+  }
+  vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
+  vtkIdType above[4] = { 0, 0, 0, 0 };
+  vtkIdType within = 0;
+  double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
+  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+  {
+    double p[4], q[4];
+    x->GetTuple(i, p);
+    y->GetTuple(i, q);
+    if (covered ? covered->GetTuple1(i) <= 0.0 : (p[3] == 0.0 && q[3] == 0.0))
+    {
+      continue;
+    }
+    ++this->CoveredPixels;
+    bool ok = true;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double e = std::abs(p[c] - q[c]);
+      sum[c] += e;
+      this->MaxError[c] = std::max(this->MaxError[c], e);
+      // A NaN error counts as above tolerance.
+      if (!(e <= tolerance))
+      {
+        ++above[c];
+        ok = false;
+      }
+    }
+    within += ok ? 1 : 0;
+  }
+  if (this->CoveredPixels > 0)
+  {
+    const double n = static_cast<double>(this->CoveredPixels);
+    for (int c = 0; c < 4; ++c)
+    {
+      this->FractionAbove[c] = above[c] / n;
+      this->MeanError[c] = sum[c] / n;
+    }
+    this->FractionWithin = within / n;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeImageComparison::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "CoveredPixels: " << this->CoveredPixels << "\n";
+  os << indent << "FractionWithin: " << this->FractionWithin << "\n";
+  const char* names = "RGBA";
+  for (int c = 0; c < 4; ++c)
+  {
+    os << indent << names[c] << ": above " << this->FractionAbove[c] << ", max "
+       << this->MaxError[c] << ", mean " << this->MeanError[c] << "\n";
+  }
+}

@@ -1,0 +1,475 @@
+#include "vtkAdaptiveVolumeIntegrator.h"
+
+#include "avrIntegrator.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+vtkStandardNewMacro(vtkAdaptiveVolumeIntegrator);
+vtkCxxSetObjectMacro(vtkAdaptiveVolumeIntegrator, VolumeProperty, vtkVolumeProperty);
+vtkCxxSetObjectMacro(vtkAdaptiveVolumeIntegrator, Camera, vtkCamera);
+
+namespace
+{
+// Rows integrated between progress reports and abort checks.
+constexpr int ProgressChunks = 20;
+
+// Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
+// the linear default), which this model joins linearly.
+bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
+{
+  bool bends = false;
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double v[4];
+    f->GetNodeValue(i, v);
+    nodes.push_back({ v[0], glm::dvec3(v[1], v[1], v[1]) });
+    bends = bends || v[2] != 0.5 || v[3] != 0.0;
+  }
+  return bends;
+}
+
+// The settings in world lengths: voxel units times the smallest spacing.
+avr::Settings MakeSettings(vtkAdaptiveVolumeIntegrator* self, double voxel)
+{
+  avr::Settings s;
+  s.IntegrationMethod = static_cast<avr::Method>(self->GetIntegrationMethod());
+  s.Control = static_cast<avr::ErrorControl>(self->GetErrorControl());
+  s.Placement = static_cast<avr::RiemannPlacement>(self->GetRiemannPlacement());
+  s.Tolerance = self->GetTolerance();
+  s.InitialStep = self->GetInitialStep() * voxel;
+  s.MinStep = self->GetMinStep() * voxel;
+  s.MaxStep = self->GetMaxStep() * voxel;
+  s.RiemannStep = self->GetRiemannStep() * voxel;
+  s.ReferenceTolerance = self->GetReferenceTolerance();
+  s.MaxStepsPerRay = self->GetMaxStepsPerRay();
+  return s;
+}
+
+bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
+{
+  bool bends = false;
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double v[6];
+    f->GetNodeValue(i, v);
+    nodes.push_back({ v[0], glm::dvec3(v[1], v[2], v[3]) });
+    bends = bends || v[4] != 0.5 || v[5] != 0.0;
+  }
+  return bends;
+}
+} // namespace
+
+struct vtkAdaptiveVolumeIntegrator::vtkInternals
+{
+  avr::Volume Field;
+  avr::TransferFunction Transfer;
+  vtkImageData* FieldSource = nullptr; // identity of the cached input (not owned)
+  vtkMTimeType FieldTime = 0;
+  bool FieldNearest = false;
+  bool FieldValid = false;
+  vtkMTimeType TransferTime = 0;
+  bool TransferValid = false;
+
+  avr::Scene GetScene() const { return avr::Scene{ &this->Field, &this->Transfer }; }
+};
+
+//------------------------------------------------------------------------------
+vtkAdaptiveVolumeIntegrator::vtkAdaptiveVolumeIntegrator()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+vtkAdaptiveVolumeIntegrator::~vtkAdaptiveVolumeIntegrator()
+{
+  this->SetVolumeProperty(nullptr);
+  this->SetCamera(nullptr);
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkAdaptiveVolumeIntegrator::GetIntegrationMethodAsString()
+{
+  switch (this->IntegrationMethod)
+  {
+    case RIEMANN:
+      return "Riemann";
+    case COUPLED:
+      return "Coupled";
+    case DECOUPLED:
+      return "Decoupled";
+    default:
+      return "Reference";
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkAdaptiveVolumeIntegrator::GetErrorControlAsString()
+{
+  return this->ErrorControl == BUDGET ? "Budget" : "Paper";
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkAdaptiveVolumeIntegrator::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->VolumeProperty)
+  {
+    t = std::max(t, this->VolumeProperty->GetMTime());
+  }
+  if (this->Camera)
+  {
+    t = std::max(t, this->Camera->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // Optional for the pipeline, so that a missing input gets this class's own message.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int w = std::max(this->OutputSize[0], 0), h = std::max(this->OutputSize[1], 0);
+  int extent[6] = { 0, w - 1, 0, h - 1, 0, (w > 0 && h > 0) ? 0 : -1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Rays may cross the whole volume, whatever part of the image is asked for.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!inInfo)
+  {
+    return 1; // no input: RequestData says so
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
+{
+  vtkInternals& in = *this->Internals;
+  if (!input)
+  {
+    vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
+    return false;
+  }
+  if (!this->VolumeProperty)
+  {
+    vtkErrorMacro(<< "No volume property: call SetVolumeProperty().");
+    return false;
+  }
+  const std::string settingsError = avr::Validate(MakeSettings(this, 1.0));
+  if (!settingsError.empty())
+  {
+    vtkErrorMacro(<< "Invalid settings: " << settingsError);
+    return false;
+  }
+
+  const bool nearest = this->VolumeProperty->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  if (!in.FieldValid || in.FieldSource != input || in.FieldTime != input->GetMTime() ||
+    in.FieldNearest != nearest)
+  {
+    in.FieldValid = false;
+    vtkDataArray* scalars = input->GetPointData()->GetScalars();
+    int dims[3];
+    input->GetDimensions(dims);
+    if (input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+    {
+      vtkErrorMacro(<< "The input's extent is empty.");
+      return false;
+    }
+    if (!scalars)
+    {
+      vtkErrorMacro(<< "The input has no point scalars.");
+      return false;
+    }
+    if (scalars->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< "The input scalars \"" << (scalars->GetName() ? scalars->GetName() : "")
+                    << "\" have " << scalars->GetNumberOfComponents()
+                    << " components; exactly one is supported.");
+      return false;
+    }
+    vtkMatrix3x3* direction = input->GetDirectionMatrix();
+    if (direction && !direction->IsIdentity())
+    {
+      vtkErrorMacro(<< "Oriented image data (a direction matrix other than identity) is not "
+                       "supported.");
+      return false;
+    }
+    const vtkIdType count = scalars->GetNumberOfTuples();
+    std::vector<double> values(static_cast<size_t>(count));
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      values[i] = scalars->GetTuple1(i);
+    }
+    int extent[6];
+    input->GetExtent(extent);
+    double origin[3], spacing[3];
+    input->GetOrigin(origin);
+    input->GetSpacing(spacing);
+    // World position of point (i, j, k) of the extent is origin + ijk * spacing.
+    const glm::dvec3 start(origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1],
+      origin[2] + extent[4] * spacing[2]);
+    std::string error;
+    if (!in.Field.Set(glm::ivec3(dims[0], dims[1], dims[2]), start,
+          glm::dvec3(spacing[0], spacing[1], spacing[2]), std::move(values), nearest, &error))
+    {
+      vtkErrorMacro(<< "Unusable input: " << error << ".");
+      return false;
+    }
+    in.FieldSource = input;
+    in.FieldTime = input->GetMTime();
+    in.FieldNearest = nearest;
+    in.FieldValid = true;
+  }
+
+  if (!in.TransferValid || in.TransferTime != this->VolumeProperty->GetMTime())
+  {
+    in.TransferValid = false;
+    vtkVolumeProperty* p = this->VolumeProperty;
+    std::vector<avr::TransferFunction::Node> opacity, color;
+    bool bends = ReadNodes(p->GetScalarOpacity(0), opacity);
+    bool clampColor = true;
+    if (p->GetColorChannels(0) == 1)
+    {
+      bends = ReadNodes(p->GetGrayTransferFunction(0), color) || bends;
+      clampColor = p->GetGrayTransferFunction(0)->GetClamping() != 0;
+    }
+    else
+    {
+      vtkColorTransferFunction* rgb = p->GetRGBTransferFunction(0);
+      bends = ReadNodes(rgb, color) || bends;
+      clampColor = rgb->GetClamping() != 0;
+      if (rgb->GetColorSpace() != VTK_CTF_RGB)
+      {
+        vtkWarningMacro(<< "The colour transfer function interpolates in a space other than RGB; "
+                           "this model interpolates RGB linearly between its nodes.");
+      }
+    }
+    if (bends)
+    {
+      vtkWarningMacro(<< "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
+                         "sharpness are joined linearly by this model.");
+    }
+    std::string error;
+    if (!in.Transfer.Set(std::move(opacity), p->GetScalarOpacity(0)->GetClamping() != 0,
+          std::move(color), clampColor, p->GetScalarOpacityUnitDistance(0), &error))
+    {
+      vtkErrorMacro(<< "Unusable volume property: " << error << ".");
+      return false;
+    }
+    in.TransferTime = p->GetMTime();
+    in.TransferValid = true;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::IntegrateRay(
+  const double origin[3], const double direction[3], double rgba[4])
+{
+  std::fill(rgba, rgba + 4, 0.0);
+  this->LastEvaluations = 0;
+  this->LastTruncatedRays = 0;
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+  {
+    producer->Update();
+  }
+  if (!this->PrepareScene(vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0))))
+  {
+    return -1;
+  }
+  const glm::dvec3 o(origin[0], origin[1], origin[2]);
+  const glm::dvec3 d(direction[0], direction[1], direction[2]);
+  const double length = glm::length(d);
+  if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(glm::length(o)))
+  {
+    vtkErrorMacro(<< "IntegrateRay needs a finite origin and a non-zero, finite direction.");
+    return -1;
+  }
+  const vtkInternals& in = *this->Internals;
+  avr::Ray ray;
+  if (!avr::MakeRay(in.Field, o, d, ray))
+  {
+    return 0;
+  }
+  const avr::Settings settings = MakeSettings(this, in.Field.GetVoxelSize());
+  const avr::RayResult r = avr::IntegrateRay(in.GetScene(), ray, settings);
+  for (int c = 0; c < 4; ++c)
+  {
+    rgba[c] = r.Rgba[c];
+  }
+  this->LastEvaluations = r.Evaluations;
+  this->LastTruncatedRays = r.Truncated ? 1 : 0;
+  return r.Evaluations;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+  this->LastEvaluations = 0;
+  this->LastTruncatedRays = 0;
+  if (!this->PrepareScene(vtkImageData::GetData(inputVector[0], 0)))
+  {
+    return 1;
+  }
+  if (!this->Camera)
+  {
+    vtkErrorMacro(<< "No camera: call SetCamera() before Update().");
+    return 1;
+  }
+  const int width = this->OutputSize[0], height = this->OutputSize[1];
+  if (width < 1 || height < 1)
+  {
+    vtkErrorMacro(<< "The output size must be at least 1 x 1 (got " << width << " x " << height
+                  << ").");
+    return 1;
+  }
+
+  const vtkInternals& in = *this->Internals;
+  const avr::Scene scene = in.GetScene();
+  const avr::Settings settings = MakeSettings(this, in.Field.GetVoxelSize());
+
+  // NDC to world, as the renderer's projection of a width x height viewport.
+  vtkNew<vtkMatrix4x4> toWorld;
+  toWorld->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(width) / height, -1.0, 1.0));
+  toWorld->Invert();
+  auto unproject = [&toWorld](double x, double y, double z) {
+    double p[4] = { x, y, z, 1.0 };
+    toWorld->MultiplyPoint(p, p);
+    return glm::dvec3(p[0], p[1], p[2]) / p[3];
+  };
+
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  vtkNew<vtkIntArray> evaluations;
+  evaluations->SetName("Evaluations");
+  evaluations->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  float* color = rgba->GetPointer(0);
+  int* count = evaluations->GetPointer(0);
+
+  std::atomic<vtkTypeInt64> totalEvaluations(0), truncated(0);
+  const int rowsPerChunk = std::max(1, height / ProgressChunks);
+  for (int row0 = 0; row0 < height; row0 += rowsPerChunk)
+  {
+    const int row1 = std::min(height, row0 + rowsPerChunk);
+    vtkSMPTools::For(row0, row1, [&](int begin, int end) {
+      vtkTypeInt64 localEvaluations = 0, localTruncated = 0;
+      for (int j = begin; j < end; ++j)
+      {
+        const double y = 2.0 * (j + 0.5) / height - 1.0;
+        for (int i = 0; i < width; ++i)
+        {
+          const double x = 2.0 * (i + 0.5) / width - 1.0;
+          const glm::dvec3 nearPoint = unproject(x, y, -1.0);
+          const glm::dvec3 farPoint = unproject(x, y, 1.0);
+          const vtkIdType pixel = static_cast<vtkIdType>(j) * width + i;
+          avr::Ray ray;
+          avr::RayResult r;
+          if (avr::MakeRay(in.Field, nearPoint, farPoint - nearPoint, ray))
+          {
+            r = avr::IntegrateRay(scene, ray, settings);
+          }
+          for (int c = 0; c < 4; ++c)
+          {
+            color[4 * pixel + c] = static_cast<float>(r.Rgba[c]);
+          }
+          count[pixel] = r.Evaluations;
+          localEvaluations += r.Evaluations;
+          localTruncated += r.Truncated ? 1 : 0;
+        }
+      }
+      totalEvaluations += localEvaluations;
+      truncated += localTruncated;
+    });
+    this->UpdateProgress(static_cast<double>(row1) / height);
+    if (this->GetAbortExecute())
+    {
+      output->Initialize();
+      return 1;
+    }
+  }
+  output->GetPointData()->SetScalars(rgba);
+  output->GetPointData()->AddArray(evaluations);
+  this->LastEvaluations = totalEvaluations;
+  this->LastTruncatedRays = truncated;
+  if (this->LastTruncatedRays > 0)
+  {
+    vtkWarningMacro(<< this->LastTruncatedRays << " rays reached MaxStepsPerRay ("
+                    << this->MaxStepsPerRay << ") and were cut short.");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeIntegrator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
+  os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
+  os << indent << "RiemannPlacement: " << (this->RiemannPlacement == MIDPOINT ? "Midpoint" : "Stock")
+     << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
+  os << indent << "MinStep: " << this->MinStep << " voxels\n";
+  os << indent << "MaxStep: " << this->MaxStep << " voxels\n";
+  os << indent << "RiemannStep: " << this->RiemannStep << " voxels\n";
+  os << indent << "ReferenceTolerance: " << this->ReferenceTolerance << "\n";
+  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
+  os << indent << "OutputSize: " << this->OutputSize[0] << " x " << this->OutputSize[1] << "\n";
+  os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "LastEvaluations: " << this->LastEvaluations << "\n";
+  os << indent << "LastTruncatedRays: " << this->LastTruncatedRays << "\n";
+}

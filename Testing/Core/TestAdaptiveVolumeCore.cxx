@@ -1,0 +1,429 @@
+// Unit tests of the VTK-free numerical core: closed forms, convergence orders, the reference's
+// own accuracy, and the hard cases along single rays.
+//
+//   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases
+#include "avrIntegrator.h"
+#include "avrMarschnerLobb.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace avr;
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool ok, const char* what, double value, double bound)
+{
+  std::printf("%s %-62s %.3e (bound %.3e)\n", ok ? "  ok  " : "FAILED", what, value, bound);
+  Failures += ok ? 0 : 1;
+}
+
+double MaxChannelError(const glm::dvec4& a, const glm::dvec4& b)
+{
+  const glm::dvec4 d = glm::abs(a - b);
+  return std::max(std::max(d.x, d.y), std::max(d.z, d.w));
+}
+
+// A grid filled from a function of the point's world position.
+Volume MakeVolume(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
+  const std::function<double(const glm::dvec3&)>& f, bool nearest = false)
+{
+  std::vector<double> values;
+  for (int k = 0; k < dims.z; ++k)
+    for (int j = 0; j < dims.y; ++j)
+      for (int i = 0; i < dims.x; ++i)
+        values.push_back(f(origin + glm::dvec3(i, j, k) * spacing));
+  Volume v;
+  std::string error;
+  if (!v.Set(dims, origin, spacing, values, nearest, &error))
+  {
+    std::printf("FAILED volume: %s\n", error.c_str());
+    ++Failures;
+  }
+  return v;
+}
+
+TransferFunction MakeTransfer(const std::vector<std::pair<double, double>>& opacity,
+  const std::vector<std::pair<double, glm::dvec3>>& color, double unit = 1.0)
+{
+  std::vector<TransferFunction::Node> o, c;
+  for (const auto& n : opacity)
+    o.push_back({ n.first, glm::dvec3(n.second) });
+  for (const auto& n : color)
+    c.push_back({ n.first, n.second });
+  TransferFunction t;
+  std::string error;
+  if (!t.Set(o, true, c, true, unit, &error))
+  {
+    std::printf("FAILED transfer function: %s\n", error.c_str());
+    ++Failures;
+  }
+  return t;
+}
+
+Settings With(Method m, ErrorControl c = ErrorControl::Budget, double tolerance = 0.005)
+{
+  Settings s;
+  s.IntegrationMethod = m;
+  s.Control = c;
+  s.Tolerance = tolerance;
+  return s;
+}
+
+RayResult Integrate(const Volume& v, const TransferFunction& t, const glm::dvec3& o,
+  const glm::dvec3& d, const Settings& s)
+{
+  Ray ray;
+  if (!MakeRay(v, o, d, ray))
+  {
+    return RayResult{};
+  }
+  return IntegrateRay(Scene{ &v, &t }, ray, s);
+}
+
+// Least-squares slope of log(error) against log(h).
+double Slope(const std::vector<double>& h, const std::vector<double>& e)
+{
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(h.size());
+  for (size_t i = 0; i < h.size(); ++i)
+  {
+    const double x = std::log(h[i]), y = std::log(e[i]);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::string Label(const char* what, Method m, double eps)
+{
+  char text[120];
+  std::snprintf(text, sizeof(text), "%s: %s budget, eps %g", what,
+    m == Method::Coupled ? "coupled" : "decoupled", eps);
+  return text;
+}
+
+const glm::dvec3 Blue(0.2, 0.4, 1.0);
+const glm::dvec3 Orange(1.0, 0.6, 0.2);
+
+//------------------------------------------------------------------------------
+// Closed forms: each method within its stated error (the reference 1e-7, the budget control
+// epsilon; the Riemann sum is exact on constant pieces).
+void ClosedForms()
+{
+  const glm::ivec3 dims(64, 48, 40);
+  const std::vector<std::pair<double, glm::dvec3>> orange = { { 0.0, Orange }, { 1.0, Orange } };
+
+  // A constant field: I = C (1 - exp(-tau L)).
+  {
+    const double s0 = 0.6, alpha = 0.05;
+    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [&](const glm::dvec3&) { return s0; });
+    const TransferFunction t = MakeTransfer({ { 0.0, alpha }, { 1.0, alpha } }, orange);
+    const glm::dvec3 o(-5.0, 10.0, 7.0), d(1.0, 0.25, 0.1);
+    Ray ray;
+    MakeRay(v, o, d, ray);
+    const double tau = -std::log(1.0 - alpha);
+    const double T = std::exp(-tau * ray.Length());
+    const glm::dvec4 exact(Orange * (1.0 - T), 1.0 - T);
+    const double eR = MaxChannelError(Integrate(v, t, o, d, With(Method::Riemann)).Rgba, exact);
+    Check(eR < 1e-12, "constant field: Riemann h=0.5 is exact", eR, 1e-12);
+    for (double eps : { 0.005, 1e-4 })
+    {
+      for (Method m : { Method::Coupled, Method::Decoupled })
+      {
+        const double e = MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
+        Check(e <= eps, Label("constant field", m, eps).c_str(), e, eps);
+      }
+    }
+    const double e = MaxChannelError(Integrate(v, t, o, d, With(Method::Reference)).Rgba, exact);
+    Check(e <= 1e-7, "constant field: reference", e, 1e-7);
+  }
+
+  // A linear ramp s = x / 63 with constant colour: int tau = L / (s1 - s0) [G(s1) - G(s0)],
+  // G(s) = ((1 - a s) ln(1 - a s) + a s) / a for alpha(s) = a s, u = 1.
+  {
+    const double a = 0.05;
+    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 63.0; });
+    const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, a } }, orange);
+    const glm::dvec3 o(-3.0, 2.0, 1.0), d(1.0, 0.3, 0.2);
+    Ray ray;
+    MakeRay(v, o, d, ray);
+    const double s0 = (o.x + ray.T0 * ray.Direction.x) / 63.0, s1 = (o.x + ray.T1 * ray.Direction.x) / 63.0;
+    auto G = [a](double s) { return ((1.0 - a * s) * std::log(1.0 - a * s) + a * s) / a; };
+    const double T = std::exp(-ray.Length() / (s1 - s0) * (G(s1) - G(s0)));
+    const glm::dvec4 exact(Orange * (1.0 - T), 1.0 - T);
+    for (double eps : { 0.005, 1e-4 })
+    {
+      for (Method m : { Method::Coupled, Method::Decoupled })
+      {
+        const double e = MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
+        Check(e <= eps, Label("linear ramp", m, eps).c_str(), e, eps);
+      }
+    }
+    // The midpoint rule's error is L h^2 max|f''| / 24; here well under 1e-3 at h = 0.5.
+    const double eR = MaxChannelError(Integrate(v, t, o, d, With(Method::Riemann)).Rgba, exact);
+    Check(eR <= 1e-3, "linear ramp: Riemann h=0.5", eR, 1e-3);
+    const double e = MaxChannelError(Integrate(v, t, o, d, With(Method::Reference)).Rgba, exact);
+    Check(e <= 1e-7, "linear ramp: reference", e, 1e-7);
+  }
+
+  // Two slabs (nearest reconstruction): s = 0.2 for x < 31.5, 0.8 beyond;
+  // I = C1 (1 - T1) + T1 C2 (1 - T2).
+  {
+    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0),
+      [](const glm::dvec3& p) { return p.x < 31.5 ? 0.2 : 0.8; }, true);
+    const TransferFunction t = MakeTransfer({ { 0.0, 0.02 }, { 1.0, 0.1 } }, { { 0.0, Blue }, { 1.0, Orange } });
+    const glm::dvec3 o(-2.0, 20.0, 20.0), d(1.0, 0.0, 0.0);
+    const double tau1 = -std::log(1.0 - (0.02 + 0.08 * 0.2)), tau2 = -std::log(1.0 - (0.02 + 0.08 * 0.8));
+    const glm::dvec3 c1 = glm::mix(Blue, Orange, 0.2), c2 = glm::mix(Blue, Orange, 0.8);
+    const double T1 = std::exp(-tau1 * 31.5), T2 = std::exp(-tau2 * 31.5);
+    const glm::dvec4 exact(c1 * (1.0 - T1) + T1 * c2 * (1.0 - T2), 1.0 - T1 * T2);
+    const double eR = MaxChannelError(Integrate(v, t, o, d, With(Method::Riemann)).Rgba, exact);
+    Check(eR <= 1e-12, "two slabs: Riemann h=0.5 (the jump is on a step end)", eR, 1e-12);
+    for (Method m : { Method::Coupled, Method::Decoupled })
+    {
+      const double e = MaxChannelError(Integrate(v, t, o, d, With(m)).Rgba, exact);
+      Check(e <= 0.005, Label("two slabs", m, 0.005).c_str(), e, 0.005);
+    }
+    const double e = MaxChannelError(Integrate(v, t, o, d, With(Method::Reference)).Rgba, exact);
+    Check(e <= 1e-7, "two slabs: reference", e, 1e-7);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Convergence on a smooth integrand: a linear field (trilinear interpolation is exact, so no
+// kinks at cell faces) through a smooth transfer function.
+void Convergence()
+{
+  // Errors must stay far above round-off at the finest step: a strongly varying integrand.
+  const Volume v = MakeVolume(glm::ivec3(48), glm::dvec3(0.0), glm::dvec3(1.0),
+    [](const glm::dvec3& p) { return 0.02 + (0.5 * p.x + 0.3 * p.y + 0.2 * p.z) / 48.0; });
+  const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.7 } }, { { 0.0, Blue }, { 1.0, Orange } }, 4.0);
+  const glm::dvec3 o(-4.0, 3.0, 2.0), d(1.0, 0.35, 0.25);
+  Settings ref = With(Method::Reference);
+  ref.ReferenceTolerance = 1e-12;
+  const glm::dvec4 truth = Integrate(v, t, o, d, ref).Rgba;
+
+  const std::vector<double> steps = { 4.0, 2.0, 1.0, 0.5 };
+  struct Case
+  {
+    const char* Name;
+    double Low, High;
+    std::function<Settings(double)> Make;
+  };
+  const std::vector<Case> cases = {
+    { "midpoint Riemann: error ~ h^2", 1.8, 2.2,
+      [](double h) { Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12); s.RiemannStep = h; return s; } },
+    { "stock-placement Riemann: error ~ h^1", 0.8, 1.2,
+      [](double h) { Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12); s.RiemannStep = h; s.Placement = RiemannPlacement::Stock; return s; } },
+    // The paper control accepts every step at h_min: with h0 = h_min = h_max it is the
+    // composite Simpson rule (the budget control would refine below h_min).
+    { "fixed-step Simpson (paper, h0 = h_min = h_max): error ~ h^4", 3.7, 4.5,
+      [](double h) { Settings s = With(Method::Coupled, ErrorControl::Paper, 1e-12); s.InitialStep = s.MinStep = s.MaxStep = h; return s; } },
+  };
+  for (const Case& c : cases)
+  {
+    std::vector<double> errors;
+    for (double h : steps)
+    {
+      errors.push_back(MaxChannelError(Integrate(v, t, o, d, c.Make(h)).Rgba, truth));
+      std::printf("        %-52s h=%-6g error %.3e\n", c.Name, h, errors.back());
+    }
+    const double slope = Slope(steps, errors);
+    Check(slope >= c.Low && slope <= c.High, (std::string(c.Name) + ": slope").c_str(), slope, c.High);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The reference against itself at a much finer tolerance, on Marschner-Lobb with a spike: its
+// error stays below the tolerance it was given, and its own estimate says so.
+void Reference()
+{
+  const int n = 32;
+  const Volume v = MakeVolume(glm::ivec3(n), glm::dvec3(0.0), glm::dvec3(1.0), [n](const glm::dvec3& p) {
+    return MarschnerLobb(-1.0 + 2.0 * p.x / (n - 1), -1.0 + 2.0 * p.y / (n - 1), -1.0 + 2.0 * p.z / (n - 1), 6.0, 0.25);
+  });
+  const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.49, 0.0 }, { 0.5, 0.8 }, { 0.51, 0.0 }, { 1.0, 0.05 } },
+    { { 0.0, Blue }, { 1.0, Orange } });
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double tolerance : { 1e-4, 1e-6, 1e-8 })
+  {
+    double worst = 0.0, worstEstimate = 0.0;
+    for (int r = 0; r < 40; ++r)
+    {
+      const glm::dvec3 o = glm::dvec3(15.5) + 40.0 * glm::normalize(glm::dvec3(u(random), u(random), u(random)));
+      const glm::dvec3 d = glm::dvec3(15.5 + 8 * u(random), 15.5 + 8 * u(random), 15.5 + 8 * u(random)) - o;
+      Settings s = With(Method::Reference);
+      s.ReferenceTolerance = 1e-12;
+      const glm::dvec4 truth = Integrate(v, t, o, d, s).Rgba;
+      s.ReferenceTolerance = tolerance;
+      const RayResult r1 = Integrate(v, t, o, d, s);
+      worst = std::max(worst, MaxChannelError(r1.Rgba, truth));
+      worstEstimate = std::max(worstEstimate, r1.ErrorEstimate);
+    }
+    char what[80];
+    std::snprintf(what, sizeof(what), "reference at tolerance %g: error", tolerance);
+    Check(worst <= tolerance, what, worst, tolerance);
+    std::snprintf(what, sizeof(what), "reference at tolerance %g: its own estimate", tolerance);
+    Check(worstEstimate <= tolerance, what, worstEstimate, tolerance);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Hard cases along single rays, against the reference: the budget control keeps epsilon.
+void HardCases()
+{
+  const int n = 40;
+  auto ml = [n](const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& spacing) {
+    const glm::dvec3 g = (p - origin) / spacing;
+    return MarschnerLobb(-1.0 + 2.0 * g.x / (n - 1), -1.0 + 2.0 * g.y / (n - 1), -1.0 + 2.0 * g.z / (n - 1), 6.0, 0.25);
+  };
+  const std::vector<std::pair<double, glm::dvec3>> color = { { 0.0, Blue }, { 1.0, Orange } };
+  struct Case
+  {
+    std::string Name;
+    Volume Field;
+    TransferFunction Transfer;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> Rays; // origin, direction
+  };
+  std::vector<Case> cases;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto randomRays = [&](const Volume& v, int count) {
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    const glm::dvec3 c = 0.5 * (v.GetBoundsMin() + v.GetBoundsMax());
+    const double r = glm::length(v.GetBoundsMax() - v.GetBoundsMin());
+    for (int i = 0; i < count; ++i)
+    {
+      const glm::dvec3 o = c + r * glm::normalize(glm::dvec3(u(random), u(random), u(random)));
+      rays.push_back({ o, c + 0.3 * r * glm::dvec3(u(random), u(random), u(random)) - o });
+    }
+    return rays;
+  };
+
+  const glm::dvec3 zero(0.0), one(1.0);
+  {
+    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    // Half-width 0.002 of the range: far narrower than h_min along any ray.
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.498, 0.0 }, { 0.5, 0.9 }, { 0.502, 0.0 }, { 1.0, 0.0 } }, color);
+    cases.push_back({ "spike narrower than h_min", v, t, randomRays(v, 150) });
+  }
+  {
+    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.55, 0.0 }, { 0.6, 1.0 }, { 0.7, 1.0 }, { 0.75, 0.0 } }, color);
+    cases.push_back({ "alpha = 1 band", v, t, randomRays(v, 150) });
+  }
+  {
+    Volume v = MakeVolume(glm::ivec3(16), zero, one, [](const glm::dvec3& p) { return p == glm::dvec3(7, 8, 9) ? 1.0 : 0.0; });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.9 } }, color);
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (double dy : { -0.6, -0.3, 0.0, 0.2, 0.45, 0.9 })
+      for (double dz : { -0.5, 0.0, 0.35 })
+        rays.push_back({ glm::dvec3(-3.0, 8.0 + dy, 9.0 + dz), glm::dvec3(1.0, 0.05, -0.03) });
+    cases.push_back({ "zero except one voxel", v, t, rays });
+  }
+  {
+    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.3 } }, color);
+    const double e = n - 1;
+    cases.push_back({ "grazing rays: along faces, edges, through corners", v, t,
+      { { { -5.0, 0.0, 10.0 }, { 1.0, 0.0, 0.0 } },       // in the face y = 0
+        { { -5.0, 0.0, 0.0 }, { 1.0, 0.0, 0.0 } },        // along the edge y = z = 0
+        { { -5.0, e, e }, { 1.0, 0.0, 0.0 } },            // along the far edge
+        { { -1.0, -1.0, -1.0 }, { 1.0, 1.0, 1.0 } },      // the main diagonal, corner to corner
+        { { -1.0, 1.0, e + 1.0 }, { 1.0, -1.0, -1.0 } },  // touches the corner (0, 0, e) only
+        { { -5.0, 1e-9, 20.0 }, { 1.0, 0.0, 1e-12 } } } }); // just inside a face
+  }
+  {
+    const glm::dvec3 origin(-3.0, 2.0, 5.0), spacing(0.5, 1.0, 2.0);
+    Volume v = MakeVolume(glm::ivec3(n), origin, spacing, [&](const glm::dvec3& p) { return ml(p, origin, spacing); });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.3, 0.0 }, { 0.6, 0.2 }, { 1.0, 0.05 } }, color, 0.7);
+    cases.push_back({ "anisotropic spacing, non-zero origin", v, t, randomRays(v, 150) });
+  }
+  {
+    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.2 } }, color);
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (int i = 0; i < 20; ++i)
+      rays.push_back({ glm::dvec3(19.5 + 10 * u(random), 19.5 + 10 * u(random), 19.5 + 10 * u(random)),
+        glm::dvec3(u(random), u(random), u(random)) });
+    cases.push_back({ "rays starting inside the volume", v, t, rays });
+  }
+
+  for (const Case& c : cases)
+  {
+    for (double eps : { 0.005, 1e-4 })
+    {
+      for (Method m : { Method::Coupled, Method::Decoupled })
+      {
+        double worst = 0.0;
+        long evaluations = 0;
+        for (const auto& r : c.Rays)
+        {
+          const glm::dvec4 truth = Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
+          const RayResult result = Integrate(c.Field, c.Transfer, r.first, r.second, With(m, ErrorControl::Budget, eps));
+          worst = std::max(worst, MaxChannelError(result.Rgba, truth));
+          evaluations += result.Evaluations;
+        }
+        char what[160];
+        std::snprintf(what, sizeof(what), "%s: %s eps %g (%.0f evals/ray)", c.Name.c_str(),
+          m == Method::Coupled ? "coupled" : "decoupled", eps, double(evaluations) / c.Rays.size());
+        Check(worst <= eps, what, worst, eps);
+      }
+    }
+  }
+
+  // A tiny tolerance must finish inside the step bound, and be right.
+  {
+    const Case& c = cases[0];
+    Settings s = With(Method::Coupled, ErrorControl::Budget, 1e-6);
+    double worst = 0.0;
+    int truncated = 0, most = 0;
+    for (size_t i = 0; i < 20; ++i)
+    {
+      const auto& r = c.Rays[i];
+      const glm::dvec4 truth = Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
+      const RayResult result = Integrate(c.Field, c.Transfer, r.first, r.second, s);
+      worst = std::max(worst, MaxChannelError(result.Rgba, truth));
+      truncated += result.Truncated ? 1 : 0;
+      most = std::max(most, result.Steps);
+    }
+    Check(truncated == 0, "eps 1e-6: no ray reaches the step bound (most steps)", most, s.MaxStepsPerRay);
+    Check(worst <= 1e-6 + 1e-7, "eps 1e-6: error against the reference (+ its 1e-7)", worst, 1e-6 + 1e-7);
+    // The bound itself stops a ray that would need more.
+    s.MaxStepsPerRay = 50;
+    const RayResult cut = Integrate(c.Field, c.Transfer, c.Rays[0].first, c.Rays[0].second, s);
+    Check(cut.Truncated && cut.Steps == 50, "MaxStepsPerRay = 50 cuts the ray at 50 steps", cut.Steps, 50);
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string which = argc > 1 ? argv[1] : "";
+  if (which == "closed-forms")
+    ClosedForms();
+  else if (which == "convergence")
+    Convergence();
+  else if (which == "reference")
+    Reference();
+  else if (which == "hard-cases")
+    HardCases();
+  else
+  {
+    std::fprintf(stderr, "usage: %s closed-forms|convergence|reference|hard-cases\n", argv[0]);
+    return 2;
+  }
+  std::printf("%d failed\n", Failures);
+  return Failures == 0 ? 0 : 1;
+}
