@@ -24,6 +24,19 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeIntegrator);
+
+// The class's constants are the core's enumerations.
+static_assert(static_cast<int>(avr::Method::Riemann) == vtkAdaptiveVolumeIntegrator::RIEMANN &&
+    static_cast<int>(avr::Method::Coupled) == vtkAdaptiveVolumeIntegrator::COUPLED &&
+    static_cast<int>(avr::Method::Decoupled) == vtkAdaptiveVolumeIntegrator::DECOUPLED &&
+    static_cast<int>(avr::Method::Reference) == vtkAdaptiveVolumeIntegrator::REFERENCE,
+  "integration methods");
+static_assert(static_cast<int>(avr::ErrorControl::Budget) == vtkAdaptiveVolumeIntegrator::BUDGET &&
+    static_cast<int>(avr::ErrorControl::Paper) == vtkAdaptiveVolumeIntegrator::PAPER,
+  "error controls");
+static_assert(static_cast<int>(avr::RiemannPlacement::Midpoint) == vtkAdaptiveVolumeIntegrator::MIDPOINT &&
+    static_cast<int>(avr::RiemannPlacement::Stock) == vtkAdaptiveVolumeIntegrator::STOCK,
+  "Riemann placements");
 vtkCxxSetObjectMacro(vtkAdaptiveVolumeIntegrator, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkAdaptiveVolumeIntegrator, Camera, vtkCamera);
 
@@ -96,6 +109,17 @@ struct vtkAdaptiveVolumeIntegrator::vtkInternals
 vtkAdaptiveVolumeIntegrator::vtkAdaptiveVolumeIntegrator()
   : Internals(new vtkInternals)
 {
+  const avr::Settings defaults;
+  this->IntegrationMethod = static_cast<int>(defaults.IntegrationMethod);
+  this->ErrorControl = static_cast<int>(defaults.Control);
+  this->RiemannPlacement = static_cast<int>(defaults.Placement);
+  this->Tolerance = defaults.Tolerance;
+  this->InitialStep = defaults.InitialStep;
+  this->MinStep = defaults.MinStep;
+  this->MaxStep = defaults.MaxStep;
+  this->RiemannStep = defaults.RiemannStep;
+  this->ReferenceTolerance = defaults.ReferenceTolerance;
+  this->MaxStepsPerRay = defaults.MaxStepsPerRay;
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }

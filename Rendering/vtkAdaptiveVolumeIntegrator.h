@@ -201,16 +201,17 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  int IntegrationMethod = COUPLED;
-  int ErrorControl = BUDGET;
-  int RiemannPlacement = MIDPOINT;
-  double Tolerance = 0.005;
-  double InitialStep = 0.5;
-  double MinStep = 0.1;
-  double MaxStep = 2.0;
-  double RiemannStep = 0.5;
-  double ReferenceTolerance = 1e-7;
-  int MaxStepsPerRay = 1000000;
+  // The defaults are the numerical core's (avr::Settings), set by the constructor.
+  int IntegrationMethod;
+  int ErrorControl;
+  int RiemannPlacement;
+  double Tolerance;
+  double InitialStep;
+  double MinStep;
+  double MaxStep;
+  double RiemannStep;
+  double ReferenceTolerance;
+  int MaxStepsPerRay;
   int OutputSize[2] = { 256, 256 };
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;

@@ -32,7 +32,9 @@ enum class RiemannPlacement
   Stock     // as VTK's GPU ray caster: first sample one step in, every step full length
 };
 
-/// Lengths are world lengths here; the VTK adapter converts from voxel units.
+/// Lengths are world lengths here; the VTK adapter converts from voxel units, in which
+/// these defaults (the paper's) are also its defaults. The enumerations' values are the VTK
+/// class's constants.
 struct Settings
 {
   Method IntegrationMethod = Method::Coupled;

@@ -1,0 +1,7 @@
+# find_package(AdaptiveVolume) from a downstream project, against an installed copy.
+add_test(NAME AdaptiveVolumeInstall-FindPackage
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/FindPackage"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestFindPackage.cmake")
