@@ -1,9 +1,10 @@
 // Riemann and adaptive Simpson integration of the volume rendering integral.
 //
 // The adaptive integrator follows the slides' iterative scheme (halve h on failure, double it
-// after two successes in a row, h in [h_min, h_max], a step at h_min always accepted; the inner
-// integral of tau first, then the outer integral of C tau T over the inner step). The GLSL
-// integrator (Shaders/avrAdaptive.glsl) is the same algorithm with the same function names.
+// after two successes in a row, h in [h_min, h_max]; the inner integral of tau first, then the
+// outer integral of C tau T over the inner step). The error controls differ only in Control.
+// The GLSL integrator of the GPU mapper is to be this algorithm with these function names
+// (simpson, evaluateNodes, halveNodes, guardRefuses, firstCrossing, outerIntegral, ...).
 #include "avrIntegrator.h"
 
 #include "avrConstants.h"

@@ -263,12 +263,6 @@ bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::ve
 }
 
 //------------------------------------------------------------------------------
-double TransferFunction::Evaluate1(const std::vector<Node>& nodes, bool clamp, double s)
-{
-  return Evaluate3(nodes, clamp, s).x;
-}
-
-//------------------------------------------------------------------------------
 glm::dvec3 TransferFunction::Evaluate3(const std::vector<Node>& nodes, bool clamp, double s)
 {
   if (s < nodes.front().X)
@@ -294,7 +288,7 @@ glm::dvec3 TransferFunction::Evaluate3(const std::vector<Node>& nodes, bool clam
 //------------------------------------------------------------------------------
 double TransferFunction::Opacity(double s) const
 {
-  return std::max(Evaluate1(this->OpacityNodes, this->ClampOpacity, s), 0.0);
+  return std::max(Evaluate3(this->OpacityNodes, this->ClampOpacity, s).x, 0.0);
 }
 
 //------------------------------------------------------------------------------

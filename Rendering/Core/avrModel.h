@@ -114,7 +114,6 @@ public:
   bool HasUnseenBreakpoint(double lo, double hi, double seenLo, double seenHi) const;
 
 private:
-  static double Evaluate1(const std::vector<Node>& nodes, bool clamp, double s);
   static glm::dvec3 Evaluate3(const std::vector<Node>& nodes, bool clamp, double s);
 
   std::vector<Node> OpacityNodes;
