@@ -19,6 +19,7 @@ bool vtkAdaptiveVolumeImageComparison::Compare(
   std::fill(this->MaxError, this->MaxError + 4, 0.0);
   std::fill(this->MeanError, this->MeanError + 4, 0.0);
   this->FractionWithin = 0.0;
+  this->MeanEvaluations = 0.0;
   this->Tolerance = tolerance;
   if (!image || !reference)
   {
@@ -42,9 +43,11 @@ bool vtkAdaptiveVolumeImageComparison::Compare(
     return false;
   }
   vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
+  vtkDataArray* cost = image->GetPointData()->GetArray("Evaluations");
   vtkIdType above[4] = { 0, 0, 0, 0 };
   vtkIdType within = 0;
   double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
+  double evaluations = 0.0;
   for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
   {
     double p[4], q[4];
@@ -55,6 +58,7 @@ bool vtkAdaptiveVolumeImageComparison::Compare(
       continue;
     }
     ++this->CoveredPixels;
+    evaluations += cost ? cost->GetTuple1(i) : 0.0;
     bool ok = true;
     for (int c = 0; c < 4; ++c)
     {
@@ -79,6 +83,7 @@ bool vtkAdaptiveVolumeImageComparison::Compare(
       this->MeanError[c] = sum[c] / n;
     }
     this->FractionWithin = within / n;
+    this->MeanEvaluations = evaluations / n;
   }
   return true;
 }
@@ -90,6 +95,7 @@ void vtkAdaptiveVolumeImageComparison::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "CoveredPixels: " << this->CoveredPixels << "\n";
   os << indent << "FractionWithin: " << this->FractionWithin << "\n";
+  os << indent << "MeanEvaluations: " << this->MeanEvaluations << "\n";
   const char* names = "RGBA";
   for (int c = 0; c < 4; ++c)
   {

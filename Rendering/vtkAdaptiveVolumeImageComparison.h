@@ -8,7 +8,7 @@
  * it has one, else the pixels where either image has non-zero alpha. Reports, per channel
  * R, G, B, A, the fraction of covered pixels whose error exceeds the tolerance (the paper's
  * measure), the largest and the mean error, and the fraction of pixels within tolerance in
- * every channel at once.
+ * every channel at once, and the image's mean evaluations per covered ray.
  */
 #ifndef vtkAdaptiveVolumeImageComparison_h
 #define vtkAdaptiveVolumeImageComparison_h
@@ -43,6 +43,14 @@ public:
   vtkGetMacro(Tolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * Mean of the image's "Evaluations" array over the covered pixels (0 without one): the cost
+   * per ray that the error above was bought with.
+   */
+  vtkGetMacro(MeanEvaluations, double);
+  ///@}
+
 protected:
   vtkAdaptiveVolumeImageComparison() = default;
   ~vtkAdaptiveVolumeImageComparison() override = default;
@@ -53,6 +61,7 @@ protected:
   double MeanError[4] = { 0.0, 0.0, 0.0, 0.0 };
   double FractionWithin = 0.0;
   double Tolerance = 0.0;
+  double MeanEvaluations = 0.0;
 
 private:
   vtkAdaptiveVolumeImageComparison(const vtkAdaptiveVolumeImageComparison&) = delete;

@@ -52,23 +52,6 @@ Run Render(vtkAdaptiveVolumeIntegrator* integrator, const std::string& label)
   return run;
 }
 
-double MeanEvaluations(vtkImageData* image)
-{
-  vtkDataArray* evaluations = image->GetPointData()->GetArray("Evaluations");
-  double sum = 0.0;
-  vtkIdType rays = 0;
-  for (vtkIdType i = 0; i < evaluations->GetNumberOfTuples(); ++i)
-  {
-    const double e = evaluations->GetTuple1(i);
-    if (e > 0.0)
-    {
-      sum += e;
-      ++rays;
-    }
-  }
-  return rays ? sum / rays : 0.0;
-}
-
 // Premultiplied RGBA over black, as 8-bit RGB.
 void ToRGB(vtkImageData* image, int width, int height, std::vector<unsigned char>& rgb)
 {
@@ -215,7 +198,7 @@ int main(int argc, char* argv[])
       }
       std::printf("| %s | %s | %.2f | %.2f | %.1f | %.2f, %.2f, %.2f, %.2f | %.2e |\n",
         presets[row], runs[k]->Label.c_str(), runs[k]->Seconds,
-        runs[k]->Seconds / riemann.Seconds, MeanEvaluations(runs[k]->Image),
+        runs[k]->Seconds / riemann.Seconds, comparison->GetMeanEvaluations(),
         100.0 * comparison->GetFractionAbove(0), 100.0 * comparison->GetFractionAbove(1),
         100.0 * comparison->GetFractionAbove(2), 100.0 * comparison->GetFractionAbove(3),
         maxError);

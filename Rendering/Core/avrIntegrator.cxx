@@ -36,6 +36,20 @@ struct Control
   double Floor;       // the smallest step: accepted whatever its error
 };
 
+// The step after an accepted one, as the slides: doubled after two successes in a row (the
+// process starts as if one had just succeeded), at most h_max.
+void growAfterSuccess(int& successes, double& h, double maxStep)
+{
+  if (successes == 1)
+  {
+    h = std::min(2.0 * h, maxStep);
+  }
+  else
+  {
+    successes = 1;
+  }
+}
+
 // The step after a rejection of h: half of it, clamped first at h_min, then at the floor.
 double halvedStep(const Control& control, double h)
 {
@@ -348,14 +362,7 @@ void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
     Tx = T[4];
     x += g;
     advanceNodes(n);
-    if (outerSuccesses == 1)
-    {
-      hOut = std::min(2.0 * hOut, settings.MaxStep);
-    }
-    else
-    {
-      outerSuccesses = 1;
-    }
+    growAfterSuccess(outerSuccesses, hOut, settings.MaxStep);
   }
 }
 
@@ -531,14 +538,7 @@ RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& 
     t += h;
     advanceNodes(n);
     cutEnd = ray.T1;
-    if (innerSuccesses == 1)
-    {
-      hInner = std::min(2.0 * hInner, settings.MaxStep);
-    }
-    else
-    {
-      innerSuccesses = 1;
-    }
+    growAfterSuccess(innerSuccesses, hInner, settings.MaxStep);
   }
   if (ray.T1 - t > roundOff)
   {

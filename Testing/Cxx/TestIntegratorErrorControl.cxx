@@ -9,10 +9,8 @@
 #include "vtkMarschnerLobbSource.h"
 
 #include "vtkCamera.h"
-#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
@@ -46,14 +44,7 @@ Outcome Measure(vtkAdaptiveVolumeIntegrator* integrator, vtkImageData* reference
     o.Within = std::min(o.Within, 1.0 - comparison->GetFractionAbove(c));
     o.MaxError = std::max(o.MaxError, comparison->GetMaxError(c));
   }
-  vtkDataArray* evaluations = image->GetPointData()->GetArray("Evaluations");
-  vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < evaluations->GetNumberOfTuples(); ++i)
-  {
-    sum += covered->GetTuple1(i) > 0.0 ? evaluations->GetTuple1(i) : 0.0;
-  }
-  o.Evaluations = sum / comparison->GetCoveredPixels();
+  o.Evaluations = comparison->GetMeanEvaluations();
   return o;
 }
 } // namespace
@@ -114,15 +105,9 @@ int TestIntegratorErrorControl(int, char*[])
       }
     }
 
-    vtkDataArray* referenceEvaluations = reference->GetPointData()->GetArray("Evaluations");
-    double sum = 0.0, rays = 0.0;
-    for (vtkIdType i = 0; i < referenceEvaluations->GetNumberOfTuples(); ++i)
-    {
-      const double e = referenceEvaluations->GetTuple1(i);
-      sum += e;
-      rays += e > 0.0 ? 1.0 : 0.0;
-    }
-    std::printf("\n%s: reference %.0f evaluations per ray\n", preset, sum / rays);
+    vtkNew<vtkAdaptiveVolumeImageComparison> self;
+    self->Compare(reference, reference, 1.0);
+    std::printf("\n%s: reference %.0f evaluations per ray\n", preset, self->GetMeanEvaluations());
     std::printf("| control | method | eps | rays within eps (worst channel) | max error | "
                 "evaluations per ray | Riemann step reaching it | its evaluations | ratio |\n");
     for (int control : { vtkAdaptiveVolumeIntegrator::BUDGET, vtkAdaptiveVolumeIntegrator::PAPER })
