@@ -163,8 +163,8 @@ int main(int argc, char* argv[])
 
   std::printf("Marschner-Lobb %d^3, %d x %d rays, CPU integrator, tolerance %g\n\n", volume,
     size, size, DemoTolerance);
-  std::printf("| transfer function | method | time (s) | time / Riemann | evaluations per ray "
-              "| rays > eps (R, G, B, A) %% | max error |\n");
+  std::printf("| transfer function | method | time (s) | time / Riemann | evaluations per ray (rays "
+              "that meet the volume) | rays > eps (R, G, B, A) %% | max error |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
 
   const int panels = 5;
