@@ -23,12 +23,13 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonSystem
   IOImage
   RenderingCore
+  RenderingOpenGL2
+  RenderingVolume
+  RenderingVolumeOpenGL2
   WrappingPythonCore
   Python
   OPTIONAL_COMPONENTS
   InteractionStyle
-  RenderingOpenGL2
-  RenderingVolumeOpenGL2
   TestingCore
   TestingRendering)
 find_package(glm REQUIRED)

@@ -2,10 +2,39 @@
 add_subdirectory(Core)
 
 set(classes
+  vtkAdaptiveVolumeFloatCapture
   vtkAdaptiveVolumeImageComparison
-  vtkAdaptiveVolumeIntegrator)
+  vtkAdaptiveVolumeIntegrator
+  vtkAdaptiveVolumeMapper)
+
+set(private_sources
+  vtkAdaptiveVolumeModel.cxx)
+set(private_headers
+  vtkAdaptiveVolumeModel.h)
+
+# The mapper's GLSL, and the constants it shares with the core, as C strings.
+set(shader_files
+  Shaders/avrAdaptive.glsl
+  Shaders/avrModel.glsl
+  Shaders/avrRayCast.glsl
+  Shaders/avrRiemann.glsl
+  Core/avrConstants.h)
+set(shader_sources)
+set(shader_headers)
+foreach (file IN LISTS shader_files)
+  get_filename_component(name "${file}" NAME_WE)
+  vtk_encode_string(
+    INPUT         "${file}"
+    NAME          "${name}FS"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
 
 vtk_module_add_module(AdaptiveVolume::Rendering
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${private_sources} ${shader_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers})
 vtk_module_link(AdaptiveVolume::Rendering
   PRIVATE AdaptiveVolumeCore)

@@ -1,19 +1,16 @@
 #include "vtkAdaptiveVolumeIntegrator.h"
 
 #include "avrIntegrator.h"
+#include "vtkAdaptiveVolumeModel.h"
 
 #include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -45,21 +42,6 @@ namespace
 // Rows integrated between progress reports and abort checks.
 constexpr int ProgressChunks = 20;
 
-// Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
-// the linear default), which this model joins linearly.
-bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
-{
-  bool bends = false;
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    double v[4];
-    f->GetNodeValue(i, v);
-    nodes.push_back({ v[0], glm::dvec3(v[1], v[1], v[1]) });
-    bends = bends || v[2] != 0.5 || v[3] != 0.0;
-  }
-  return bends;
-}
-
 // The settings in world lengths: voxel units times the smallest spacing.
 avr::Settings MakeSettings(vtkAdaptiveVolumeIntegrator* self, double voxel)
 {
@@ -76,33 +58,11 @@ avr::Settings MakeSettings(vtkAdaptiveVolumeIntegrator* self, double voxel)
   s.MaxStepsPerRay = self->GetMaxStepsPerRay();
   return s;
 }
-
-bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
-{
-  bool bends = false;
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    double v[6];
-    f->GetNodeValue(i, v);
-    nodes.push_back({ v[0], glm::dvec3(v[1], v[2], v[3]) });
-    bends = bends || v[4] != 0.5 || v[5] != 0.0;
-  }
-  return bends;
-}
 } // namespace
 
 struct vtkAdaptiveVolumeIntegrator::vtkInternals
 {
-  avr::Volume Field;
-  avr::TransferFunction Transfer;
-  vtkImageData* FieldSource = nullptr; // identity of the cached input (not owned)
-  vtkMTimeType FieldTime = 0;
-  bool FieldNearest = false;
-  bool FieldValid = false;
-  vtkMTimeType TransferTime = 0;
-  bool TransferValid = false;
-
-  avr::Scene GetScene() const { return avr::Scene{ &this->Field, &this->Transfer }; }
+  vtkAdaptiveVolumeModel Model;
 };
 
 //------------------------------------------------------------------------------
@@ -212,7 +172,6 @@ int vtkAdaptiveVolumeIntegrator::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
 {
-  vtkInternals& in = *this->Internals;
   if (!input)
   {
     vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
@@ -231,103 +190,8 @@ bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
   }
 
   const bool nearest = this->VolumeProperty->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  if (!in.FieldValid || in.FieldSource != input || in.FieldTime != input->GetMTime() ||
-    in.FieldNearest != nearest)
-  {
-    in.FieldValid = false;
-    vtkDataArray* scalars = input->GetPointData()->GetScalars();
-    int dims[3];
-    input->GetDimensions(dims);
-    if (input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
-    {
-      vtkErrorMacro(<< "The input's extent is empty.");
-      return false;
-    }
-    if (!scalars)
-    {
-      vtkErrorMacro(<< "The input has no point scalars.");
-      return false;
-    }
-    if (scalars->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro(<< "The input scalars \"" << (scalars->GetName() ? scalars->GetName() : "")
-                    << "\" have " << scalars->GetNumberOfComponents()
-                    << " components; exactly one is supported.");
-      return false;
-    }
-    vtkMatrix3x3* direction = input->GetDirectionMatrix();
-    if (direction && !direction->IsIdentity())
-    {
-      vtkErrorMacro(<< "Oriented image data (a direction matrix other than identity) is not "
-                       "supported.");
-      return false;
-    }
-    const vtkIdType count = scalars->GetNumberOfTuples();
-    std::vector<double> values(static_cast<size_t>(count));
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      values[i] = scalars->GetTuple1(i);
-    }
-    int extent[6];
-    input->GetExtent(extent);
-    double origin[3], spacing[3];
-    input->GetOrigin(origin);
-    input->GetSpacing(spacing);
-    // World position of point (i, j, k) of the extent is origin + ijk * spacing.
-    const glm::dvec3 start(origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1],
-      origin[2] + extent[4] * spacing[2]);
-    std::string error;
-    if (!in.Field.Set(glm::ivec3(dims[0], dims[1], dims[2]), start,
-          glm::dvec3(spacing[0], spacing[1], spacing[2]), std::move(values), nearest, &error))
-    {
-      vtkErrorMacro(<< "Unusable input: " << error << ".");
-      return false;
-    }
-    in.FieldSource = input;
-    in.FieldTime = input->GetMTime();
-    in.FieldNearest = nearest;
-    in.FieldValid = true;
-  }
-
-  if (!in.TransferValid || in.TransferTime != this->VolumeProperty->GetMTime())
-  {
-    in.TransferValid = false;
-    vtkVolumeProperty* p = this->VolumeProperty;
-    std::vector<avr::TransferFunction::Node> opacity, color;
-    bool bends = ReadNodes(p->GetScalarOpacity(0), opacity);
-    bool clampColor = true;
-    if (p->GetColorChannels(0) == 1)
-    {
-      bends = ReadNodes(p->GetGrayTransferFunction(0), color) || bends;
-      clampColor = p->GetGrayTransferFunction(0)->GetClamping() != 0;
-    }
-    else
-    {
-      vtkColorTransferFunction* rgb = p->GetRGBTransferFunction(0);
-      bends = ReadNodes(rgb, color) || bends;
-      clampColor = rgb->GetClamping() != 0;
-      if (rgb->GetColorSpace() != VTK_CTF_RGB)
-      {
-        vtkWarningMacro(<< "The colour transfer function interpolates in a space other than RGB; "
-                           "this model interpolates RGB linearly between its nodes.");
-      }
-    }
-    if (bends)
-    {
-      vtkWarningMacro(<< "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
-                         "sharpness are joined linearly by this model.");
-    }
-    std::string error;
-    if (!in.Transfer.Set(std::move(opacity), p->GetScalarOpacity(0)->GetClamping() != 0,
-          std::move(color), clampColor, p->GetScalarOpacityUnitDistance(0), &error))
-    {
-      vtkErrorMacro(<< "Unusable volume property: " << error << ".");
-      return false;
-    }
-    in.TransferTime = p->GetMTime();
-    in.TransferValid = true;
-  }
-  return true;
+  return this->Internals->Model.UpdateField(input, nearest, this) &&
+    this->Internals->Model.UpdateTransfer(this->VolumeProperty, this);
 }
 
 //------------------------------------------------------------------------------
@@ -353,14 +217,15 @@ int vtkAdaptiveVolumeIntegrator::IntegrateRay(
     vtkErrorMacro(<< "IntegrateRay needs a finite origin and a non-zero, finite direction.");
     return -1;
   }
-  const vtkInternals& in = *this->Internals;
+  const avr::Volume& field = this->Internals->Model.GetField();
   avr::Ray ray;
-  if (!avr::MakeRay(in.Field, o, d, ray))
+  if (!avr::MakeRay(field, o, d, ray))
   {
     return 0;
   }
-  const avr::Settings settings = MakeSettings(this, in.Field.GetVoxelSize());
-  const avr::RayResult r = avr::IntegrateRay(in.GetScene(), ray, settings);
+  const avr::Settings settings = MakeSettings(this, field.GetVoxelSize());
+  const avr::RayResult r =
+    avr::IntegrateRay(this->Internals->Model.GetScene(), ray, settings);
   for (int c = 0; c < 4; ++c)
   {
     rgba[c] = r.Rgba[c];
@@ -395,9 +260,9 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
     return 1;
   }
 
-  const vtkInternals& in = *this->Internals;
-  const avr::Scene scene = in.GetScene();
-  const avr::Settings settings = MakeSettings(this, in.Field.GetVoxelSize());
+  const vtkAdaptiveVolumeModel& model = this->Internals->Model;
+  const avr::Scene scene = model.GetScene();
+  const avr::Settings settings = MakeSettings(this, model.GetField().GetVoxelSize());
 
   // NDC to world, as the renderer's projection of a width x height viewport.
   vtkNew<vtkMatrix4x4> toWorld;
@@ -441,7 +306,7 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
           const vtkIdType pixel = static_cast<vtkIdType>(j) * width + i;
           avr::Ray ray;
           avr::RayResult r;
-          if (avr::MakeRay(in.Field, nearPoint, farPoint - nearPoint, ray))
+          if (avr::MakeRay(model.GetField(), nearPoint, farPoint - nearPoint, ray))
           {
             r = avr::IntegrateRay(scene, ray, settings);
           }

@@ -50,10 +50,11 @@ void growAfterSuccess(int& successes, double& h, double maxStep)
   }
 }
 
-// The step after a rejection of h: half of it, clamped first at h_min, then at the floor.
-double halvedStep(const Control& control, double h)
+// The step after a rejection of h: half of it, clamped first at h_min, then at the floor. A
+// step within round-off of h_min counts as at h_min, as step ends snap to cuts and exits.
+double halvedStep(const Control& control, double h, double roundOff)
 {
-  const double clamp = h > control.MinStep * (1.0 + StepRoundOff) ? control.MinStep : control.Floor;
+  const double clamp = h > control.MinStep + roundOff ? control.MinStep : control.Floor;
   return std::max(0.5 * h, clamp);
 }
 
@@ -173,40 +174,43 @@ bool allTauZero(const StepNodes& n)
   return true;
 }
 
+// The guard for the two samples u, v that are a quarter step apart: between them the slope
+// bound lets s leave their values by at most reach / 2 (the block range bounds it
+// absolutely). A breakpoint in that reach is unseen, and so is one the two samples straddle
+// where s could turn back: by the time the guard runs, such a straddle is a crossing at a
+// step end (see firstCrossing), trusted only where s is monotone between the samples.
+bool pairRefuses(const TransferFunction& transfer, const BlockRange& block, double reach,
+  double u, double v)
+{
+  double lo = block.MinScalar, hi = block.MaxScalar;
+  double seenLo = std::min(u, v), seenHi = std::max(u, v);
+  if (std::isnan(u) || std::isnan(v))
+  {
+    // The field is undefined at a sample: only the block range holds, nothing is seen.
+    seenLo = std::numeric_limits<double>::infinity();
+    seenHi = -seenLo;
+  }
+  else if (std::isfinite(reach))
+  {
+    lo = std::max(lo, 0.5 * (u + v - reach));
+    hi = std::min(hi, 0.5 * (u + v + reach));
+  }
+  return transfer.HasUnseenBreakpoint(lo, hi, seenLo, seenHi) ||
+    ((lo < seenLo || hi > seenHi) && transfer.HasBreakpointIn(seenLo, seenHi));
+}
+
 // The guard: could s(t) on [a, a + h] meet a transfer-function breakpoint that the samples do
-// not show? Between two samples h/4 apart the slope bound lets s leave their values by at most
-// slope * h / 8 (the block range bounds it absolutely). A breakpoint in that reach is unseen,
-// and so is one the two samples straddle where s could turn back: by the time the guard runs,
-// such a straddle is a crossing at a step end (see firstCrossing), trusted only where s is
-// monotone between the samples.
+// not show? Each pair of neighbouring samples is asked (pairRefuses), with the slope bound of
+// the blocks the step crosses.
 bool guardRefuses(const Scene& scene, const Ray& ray, double a, double h, const StepNodes& n)
 {
   const glm::dvec3 g0 = ray.IndexAt(a);
   const glm::dvec3 g1 = ray.IndexAt(a + h);
   const BlockRange block = scene.Field->GetRange(glm::min(g0, g1), glm::max(g0, g1));
   const double reach = block.MaxSlope * 0.25 * h;
-  const TransferFunction& transfer = *scene.Transfer;
   for (int i = 0; i < 4; ++i)
   {
-    const double u = n.Node[i].Scalar, v = n.Node[i + 1].Scalar;
-    double lo = block.MinScalar, hi = block.MaxScalar;
-    double seenLo = std::min(u, v), seenHi = std::max(u, v);
-    if (std::isnan(u) || std::isnan(v))
-    {
-      // The field is undefined at a sample: only the block range holds, nothing is seen.
-      seenLo = std::numeric_limits<double>::infinity();
-      seenHi = -seenLo;
-    }
-    else if (std::isfinite(reach))
-    {
-      lo = std::max(lo, 0.5 * (u + v - reach));
-      hi = std::min(hi, 0.5 * (u + v + reach));
-    }
-    if (transfer.HasUnseenBreakpoint(lo, hi, seenLo, seenHi))
-    {
-      return true;
-    }
-    if ((lo < seenLo || hi > seenHi) && transfer.HasBreakpointIn(seenLo, seenHi))
+    if (pairRefuses(*scene.Transfer, block, reach, n.Node[i].Scalar, n.Node[i + 1].Scalar))
     {
       return true;
     }
@@ -214,33 +218,41 @@ bool guardRefuses(const Scene& scene, const Ray& ray, double a, double h, const 
   return false;
 }
 
-// The first place in (a, a + h) where the samples show s crossing a transfer-function
-// breakpoint, by linear interpolation between the two samples that bracket it; a + h if there
-// is none. Crossings within AVR_CROSSING_SNAP of an end are on that end.
-double firstCrossing(const Scene& scene, double a, double h, const StepNodes& n)
+// Where quarter i of the step [a, a + h], between samples u and v, shows s crossing a
+// breakpoint first past a + snap (by linear interpolation between u and v); a + h if it
+// shows none there or the crossing is within snap of the step's end.
+double quarterCrossing(const TransferFunction& transfer, double a, double h, double snap, int i,
+  double u, double v)
 {
-  const std::vector<double>& b = scene.Transfer->GetBreakpoints();
+  if (std::isnan(u) || std::isnan(v) || u == v)
+  {
+    return a + h;
+  }
   const double q = 0.25 * h;
-  const double first = a + AVR_CROSSING_SNAP * h;
-  const double last = a + (1.0 - AVR_CROSSING_SNAP) * h;
+  // The first breakpoint the ray meets past a + snap: past the level s has there, by the same
+  // interpolation, where that is in this quarter; past u in the others.
+  const double past = u + (v - u) * std::max(snap / q - i, 0.0);
+  const bool rising = v > u;
+  const double level = rising ? transfer.BreakpointAbove(past) : transfer.BreakpointBelow(past);
+  const double t = a + q * (i + (level - u) / (v - u));
+  // Rounding can put t back on a.
+  return (rising ? level < v : level > v) && t > a + snap && t < a + h - snap ? t : a + h;
+}
+
+// The first place in (a, a + h) where the samples show s crossing a transfer-function
+// breakpoint; a + h if there is none. Crossings within AVR_CROSSING_SNAP of the step, or within
+// round-off, of an end are on that end: a jump of nearest reconstruction would otherwise be cut
+// at ever closer estimates, down to steps that no longer advance t.
+double firstCrossing(const Scene& scene, double a, double h, double roundOff, const StepNodes& n)
+{
+  const double snap = std::max(AVR_CROSSING_SNAP * h, roundOff);
   for (int i = 0; i < 4; ++i)
   {
-    const double u = n.Node[i].Scalar, v = n.Node[i + 1].Scalar;
-    if (!(u != v)) // equal, or NaN
+    const double t =
+      quarterCrossing(*scene.Transfer, a, h, snap, i, n.Node[i].Scalar, n.Node[i + 1].Scalar);
+    if (t < a + h)
     {
-      continue;
-    }
-    // Breakpoints strictly between u and v, in the order the ray meets them.
-    const bool rising = v > u;
-    auto it = rising ? std::upper_bound(b.begin(), b.end(), u) : std::lower_bound(b.begin(), b.end(), u);
-    while (rising ? (it != b.end() && *it < v) : (it != b.begin() && *(it - 1) > v))
-    {
-      const double level = rising ? *it++ : *--it;
-      const double t = a + q * (i + (level - u) / (v - u));
-      if (t > first)
-      {
-        return t < last ? t : a + h;
-      }
+      return t;
     }
   }
   return a + h;
@@ -313,11 +325,10 @@ void transmittanceAtNodes(const Scene& scene, const Ray& ray, const Control& con
 // of its own adaptive size hOut. The inner step's nodes serve its first sub-step when that
 // covers the whole inner step.
 void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
-  const Control& control, double a, double H, double Ta, const StepNodes& inner, double& hOut,
-  int& outerSuccesses, glm::dvec3& color, RayResult& result)
+  const Control& control, double roundOff, double a, double H, double Ta, const StepNodes& inner,
+  double& hOut, int& outerSuccesses, glm::dvec3& color, RayResult& result)
 {
   const double b = a + H;
-  const double roundOff = StepRoundOff * H;
   // A step at the floor passes; the margin is the one the step ends snap with.
   const double floor = control.Floor + roundOff;
   StepNodes n = inner;
@@ -352,7 +363,7 @@ void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
     if (g > floor && E > control.OuterSlope * g)
     {
       ++result.Rejections;
-      hOut = halvedStep(control, g);
+      hOut = halvedStep(control, g, roundOff);
       halveNodes(n, hOut == 0.5 * g);
       outerSuccesses = 0;
       continue;
@@ -499,7 +510,7 @@ RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& 
     evaluateNodes(scene, ray, t, h, n, result.Evaluations);
     if (control.Guard)
     {
-      const double crossing = firstCrossing(scene, t, h, n);
+      const double crossing = firstCrossing(scene, t, h, roundOff, n);
       if (crossing < t + h)
       {
         cutEnd = crossing; // try again up to the kink; the step size itself stays
@@ -516,7 +527,7 @@ RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& 
       (weight * E > control.InnerSlope * h || (control.Guard && guardRefuses(scene, ray, t, h, n))))
     {
       ++result.Rejections;
-      hInner = halvedStep(control, h);
+      hInner = halvedStep(control, h, roundOff);
       halveNodes(n, hInner == 0.5 * h);
       innerSuccesses = 0;
       continue;
@@ -532,7 +543,8 @@ RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& 
         hOuter = h;
         outerSuccesses = 1;
       }
-      outerIntegral(scene, ray, settings, control, t, h, T, n, hOuter, outerSuccesses, color, result);
+      outerIntegral(
+        scene, ray, settings, control, roundOff, t, h, T, n, hOuter, outerSuccesses, color, result);
     }
     T *= std::exp(-innerIntegral);
     t += h;

@@ -330,10 +330,17 @@ double TransferFunction::MaxOpacity(double lo, double hi) const
 }
 
 //------------------------------------------------------------------------------
-bool TransferFunction::HasBreakpointIn(double lo, double hi) const
+double TransferFunction::BreakpointAbove(double x) const
 {
-  auto first = std::upper_bound(this->Breakpoints.begin(), this->Breakpoints.end(), lo);
-  return first != this->Breakpoints.end() && *first < hi;
+  auto above = std::upper_bound(this->Breakpoints.begin(), this->Breakpoints.end(), x);
+  return above != this->Breakpoints.end() ? *above : Infinity;
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::BreakpointBelow(double x) const
+{
+  auto notBelow = std::lower_bound(this->Breakpoints.begin(), this->Breakpoints.end(), x);
+  return notBelow != this->Breakpoints.begin() ? *(notBelow - 1) : -Infinity;
 }
 
 //------------------------------------------------------------------------------

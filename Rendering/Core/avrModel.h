@@ -105,8 +105,13 @@ public:
   /// the opacity crosses AVR_ALPHA_MAX, less those with zero opacity on both sides. Sorted.
   const std::vector<double>& GetBreakpoints() const { return this->Breakpoints; }
 
+  /// The smallest breakpoint above \p x (+infinity if none) and the largest below it
+  /// (-infinity if none).
+  double BreakpointAbove(double x) const;
+  double BreakpointBelow(double x) const;
+
   /// True if a breakpoint lies in the open interval (lo, hi).
-  bool HasBreakpointIn(double lo, double hi) const;
+  bool HasBreakpointIn(double lo, double hi) const { return this->BreakpointAbove(lo) < hi; }
 
   /// True if a breakpoint lies in (lo, hi) but outside [seenLo, seenHi]: the possible scalar
   /// range of a step reaches a feature its samples do not show. With seenLo > seenHi (nothing

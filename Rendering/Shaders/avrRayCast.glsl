@@ -1,0 +1,23 @@
+// The mapper's replacement of VTK's per-sample compositing: it runs once per fragment, in the
+// first pass of VTK's marching loop, integrates the whole ray and ends the loop.
+void avrCastRay()
+{
+  if (avr_uniformsFrame != avr_frame)
+  {
+    discard; // the program was just built: the mapper draws this frame again
+  }
+  Ray ray;
+  RayResult r = RayResult(vec4(0.0), 0.0, 0, 0, 0, false);
+  if (makeRay(ray))
+  {
+    r = integrateRay(ray);
+  }
+#if AVR_OUTPUT_EVALUATIONS
+  // Counts instead of colour, added by blending to a black background (alpha 0): evaluations,
+  // steps, and -1 for a truncated ray.
+  g_fragColor = vec4(float(r.Evaluations), float(r.Steps), r.Truncated ? -1.0 : 0.0, 0.0);
+#else
+  g_fragColor = r.Rgba;
+#endif
+  g_exit = true;
+}

@@ -1,0 +1,458 @@
+#include "vtkAdaptiveVolumeMapper.h"
+
+#include "avrConstants.h"
+#include "avrIntegrator.h"
+#include "vtkAdaptiveVolumeModel.h"
+
+// The GLSL, encoded at build time from Rendering/Shaders and avrConstants.h.
+#include "avrAdaptiveFS.h"
+#include "avrConstantsFS.h"
+#include "avrModelFS.h"
+#include "avrRayCastFS.h"
+#include "avrRiemannFS.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
+#include "vtkTextureObject.h"
+#include "vtkUniforms.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
+
+static_assert(static_cast<int>(avr::Method::Riemann) == vtkAdaptiveVolumeMapper::RIEMANN &&
+    static_cast<int>(avr::Method::Coupled) == vtkAdaptiveVolumeMapper::COUPLED &&
+    static_cast<int>(avr::Method::Decoupled) == vtkAdaptiveVolumeMapper::DECOUPLED,
+  "integration methods");
+static_assert(static_cast<int>(avr::ErrorControl::Budget) == vtkAdaptiveVolumeMapper::BUDGET &&
+    static_cast<int>(avr::ErrorControl::Paper) == vtkAdaptiveVolumeMapper::PAPER,
+  "error controls");
+static_assert(static_cast<int>(avr::RiemannPlacement::Midpoint) == vtkAdaptiveVolumeMapper::MIDPOINT &&
+    static_cast<int>(avr::RiemannPlacement::Stock) == vtkAdaptiveVolumeMapper::STOCK,
+  "Riemann placements");
+
+namespace
+{
+// The shader's breakpoint array (its binary search is written out for 64), one slot kept as
+// the end marker.
+constexpr int BreakpointSlots = 64;
+constexpr int MaxBreakpoints = BreakpointSlots - 1;
+constexpr float NoBreakpoint = 1e30f;
+
+// A block slope the shader reads as "no bound" (nearest reconstruction jumps).
+constexpr float NoSlopeBound = 1e30f;
+
+// VTK's template tags the GLSL goes into: the declarations after computeRayDirection() (so
+// after computeOpacity and computeColor), the integration in place of the per-sample
+// compositing inside the marching loop.
+const char* const DeclarationTag = "//VTK::ComputeRayDirection::Dec";
+const char* const ImplementationTag = "//VTK::Shading::Impl";
+} // namespace
+
+struct vtkAdaptiveVolumeMapper::vtkInternals
+{
+  vtkAdaptiveVolumeModel Model;
+  vtkNew<vtkTextureObject> Blocks; // RGBA32F: min, max, slope, empty (table coordinates)
+  int BlocksFieldVersion = -1;
+  int BlocksTransferVersion = -1;
+  glm::ivec3 BlockCount{ 0 };
+  std::vector<float> Breakpoints;
+  double VoxelSize = 1.0;
+  float TexelMap[2] = { 0.0f, 0.0f }; // see avr_texelMap
+  double TauMax = 0.0;
+
+  vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
+  std::string ShaderDeclarations;          // what is installed there
+  bool Active = false;                     // this frame renders with our GLSL
+  bool UniformsSet = false;                // the bound program got our uniforms this pass
+  int Frame = 0;                           // counts GPURender calls: see avr_frame
+};
+
+//------------------------------------------------------------------------------
+vtkAdaptiveVolumeMapper::vtkAdaptiveVolumeMapper()
+  : Internals(new vtkInternals)
+{
+  const avr::Settings defaults;
+  this->IntegrationMethod = static_cast<int>(defaults.IntegrationMethod);
+  this->ErrorControl = static_cast<int>(defaults.Control);
+  this->RiemannPlacement = static_cast<int>(defaults.Placement);
+  this->Tolerance = defaults.Tolerance;
+  this->InitialStep = defaults.InitialStep;
+  this->MinStep = defaults.MinStep;
+  this->MaxStep = defaults.MaxStep;
+  this->RiemannStep = defaults.RiemannStep;
+  this->MaxStepsPerRay = defaults.MaxStepsPerRay;
+  // The mapper's sample distance only sets the opacity table's correction, which tau undoes:
+  // it must not follow the interaction or the spacing on its own.
+  this->AutoAdjustSampleDistances = 0;
+  this->LockSampleDistanceToInputSpacing = 0;
+  this->AddObserver(
+    vtkCommand::UpdateShaderEvent, this, &vtkAdaptiveVolumeMapper::SetIntegratorUniforms);
+}
+
+//------------------------------------------------------------------------------
+vtkAdaptiveVolumeMapper::~vtkAdaptiveVolumeMapper()
+{
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeMapper::GetMaxBreakpoints()
+{
+  return MaxBreakpoints;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkAdaptiveVolumeMapper::GetIntegrationMethodAsString()
+{
+  switch (this->IntegrationMethod)
+  {
+    case RIEMANN:
+      return "Riemann";
+    case COUPLED:
+      return "Coupled";
+    default:
+      return "Decoupled";
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkAdaptiveVolumeMapper::GetErrorControlAsString()
+{
+  return this->ErrorControl == BUDGET ? "Budget" : "Paper";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAdaptiveVolumeMapper::FindFallbackReason(vtkRenderer*, vtkVolume* vol)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    return "input that is not image data";
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return "a blend mode other than composite";
+  }
+  if (!scalars || scalars->GetNumberOfComponents() != 1)
+  {
+    return "input that is not one component of point scalars";
+  }
+  if (property->GetShade(0))
+  {
+    return "shading";
+  }
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    return "a 2D transfer function";
+  }
+  if (property->HasGradientOpacity(0))
+  {
+    return "gradient opacity";
+  }
+  if (this->GetCropping())
+  {
+    return "cropping";
+  }
+  if (this->GetClippingPlanes() && this->GetClippingPlanes()->GetNumberOfItems() > 0)
+  {
+    return "clipping planes";
+  }
+  if (this->GetMaskInput())
+  {
+    return "a mask";
+  }
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  if (direction && !direction->IsIdentity())
+  {
+    return "oriented image data";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  vtkVolumeProperty* property = vol->GetProperty();
+  const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  if (!in.Model.UpdateField(vtkImageData::SafeDownCast(this->GetInput()), nearest, this) ||
+    !in.Model.UpdateTransfer(property, this))
+  {
+    return false;
+  }
+  if (in.BlocksFieldVersion == in.Model.GetFieldVersion() &&
+    in.BlocksTransferVersion == in.Model.GetTransferVersion() && in.Blocks->GetHandle() != 0)
+  {
+    return true;
+  }
+  const avr::Volume& field = in.Model.GetField();
+  const avr::TransferFunction& transfer = in.Model.GetTransfer();
+  // Table coordinates: VTK's tables span the data range.
+  const double* range = in.Model.GetScalarRange();
+  const double span = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  auto toTable = [range, span](double s) {
+    return static_cast<float>(std::max(-1e30, std::min(1e30, (s - range[0]) / span)));
+  };
+
+  in.BlockCount = field.GetBlockCount();
+  std::vector<float> texels;
+  texels.reserve(4 * static_cast<size_t>(in.BlockCount.x) * in.BlockCount.y * in.BlockCount.z);
+  for (int z = 0; z < in.BlockCount.z; ++z)
+  {
+    for (int y = 0; y < in.BlockCount.y; ++y)
+    {
+      for (int x = 0; x < in.BlockCount.x; ++x)
+      {
+        const avr::BlockRange& b = field.GetBlock({ x, y, z });
+        texels.push_back(toTable(b.MinScalar));
+        texels.push_back(toTable(b.MaxScalar));
+        texels.push_back(std::isfinite(b.MaxSlope) ? static_cast<float>(b.MaxSlope / span)
+                                                   : NoSlopeBound);
+        texels.push_back(transfer.MaxOpacity(b.MinScalar, b.MaxScalar) > 0.0 ? 0.0f : 1.0f);
+      }
+    }
+  }
+  in.Blocks->SetContext(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()));
+  in.Blocks->SetWrapS(vtkTextureObject::ClampToEdge);
+  in.Blocks->SetWrapT(vtkTextureObject::ClampToEdge);
+  in.Blocks->SetWrapR(vtkTextureObject::ClampToEdge);
+  if (!in.Blocks->Create3DFromRaw(in.BlockCount.x, in.BlockCount.y, in.BlockCount.z, 4,
+        VTK_FLOAT, texels.data()))
+  {
+    vtkErrorMacro(<< "Could not create the " << in.BlockCount.x << " x " << in.BlockCount.y
+                  << " x " << in.BlockCount.z << " min-max block texture.");
+    return false;
+  }
+  in.Breakpoints.clear();
+  for (double b : transfer.GetBreakpoints())
+  {
+    in.Breakpoints.push_back(toTable(b));
+  }
+  in.VoxelSize = field.GetVoxelSize();
+  // 8-bit textures are normalised by GL as k / 255 (unsigned) and k / 127 (signed).
+  const int type = vtkImageData::SafeDownCast(this->GetInput())->GetScalarType();
+  const double texelUnit = type == VTK_UNSIGNED_CHAR ? 255.0 : type == VTK_SIGNED_CHAR ? 127.0 : 0.0;
+  in.TexelMap[0] = static_cast<float>(texelUnit / span);
+  in.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
+  in.TauMax = -std::log1p(-AVR_ALPHA_MAX) / property->GetScalarOpacityUnitDistance(0);
+  in.BlocksFieldVersion = in.Model.GetFieldVersion();
+  in.BlocksTransferVersion = in.Model.GetTransferVersion();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  const bool adaptive = this->IntegrationMethod != RIEMANN;
+  const bool nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  std::ostringstream code;
+  code << "\n#define AVR_BREAKPOINT_SLOTS " << BreakpointSlots << "\n"
+       << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
+       << "#define AVR_NEAREST " << (nearest ? 1 : 0) << "\n"
+       << "#define AVR_EXACT_TRILINEAR " << (this->ExactInterpolation ? 1 : 0) << "\n"
+       << "#define AVR_OUTPUT_EVALUATIONS " << (this->EvaluationOutput ? 1 : 0) << "\n";
+  if (adaptive)
+  {
+    code << "#define AVR_PAPER " << (this->ErrorControl == PAPER ? 1 : 0) << "\n"
+         << "#define AVR_COUPLED " << (this->IntegrationMethod == COUPLED ? 1 : 0) << "\n";
+  }
+  else
+  {
+    code << "#define AVR_RIEMANN_STOCK " << (this->RiemannPlacement == STOCK ? 1 : 0) << "\n";
+  }
+  code << avrConstantsFS << "\n"
+       << avrModelFS << "\n"
+       << (adaptive ? avrAdaptiveFS : avrRiemannFS) << "\n"
+       << avrRayCastFS << "\n";
+  const std::string declarations = code.str();
+  if (in.ShaderVolume == vol && in.ShaderDeclarations == declarations)
+  {
+    return; // unchanged: no rebuild
+  }
+  if (in.ShaderVolume && in.ShaderVolume != vol)
+  {
+    this->RemoveShader(in.ShaderVolume);
+  }
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  // Applied before VTK's substitutions: the declaration tag stays first so that VTK's own
+  // code for it still precedes ours; the implementation tag is replaced outright.
+  shaderProperty->AddFragmentShaderReplacement(
+    DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
+  shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
+  in.ShaderVolume = vol;
+  in.ShaderDeclarations = declarations;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  if (vol && in.ShaderVolume == vol)
+  {
+    vol->GetShaderProperty()->ClearFragmentShaderReplacement(DeclarationTag, true);
+    vol->GetShaderProperty()->ClearFragmentShaderReplacement(ImplementationTag, true);
+    in.ShaderVolume = nullptr;
+    in.ShaderDeclarations.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::RenderStock(vtkRenderer* ren, vtkVolume* vol, const std::string& reason)
+{
+  if (reason != this->FallbackReason)
+  {
+    vtkWarningMacro(<< "This integrator does not model " << reason
+                    << ": rendering with the stock ray caster at RiemannStep.");
+  }
+  this->FallbackReason = reason;
+  this->RemoveShader(vol);
+  // The stock step is RiemannStep voxels (other data sets keep the superclass's distance).
+  if (vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput()))
+  {
+    double spacing[3];
+    image->GetSpacing(spacing);
+    this->SetSampleDistance(static_cast<float>(
+      this->RiemannStep * std::min(spacing[0], std::min(spacing[1], spacing[2]))));
+  }
+  this->Superclass::GPURender(ren, vol);
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  in.Active = false;
+  if (!this->GetInput())
+  {
+    vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
+    return;
+  }
+  const std::string reason = this->FindFallbackReason(ren, vol);
+  if (!reason.empty())
+  {
+    this->RenderStock(ren, vol, reason);
+    return;
+  }
+
+  avr::Settings settings;
+  settings.Tolerance = this->Tolerance;
+  settings.InitialStep = this->InitialStep;
+  settings.MinStep = this->MinStep;
+  settings.MaxStep = this->MaxStep;
+  settings.RiemannStep = this->RiemannStep;
+  settings.MaxStepsPerRay = this->MaxStepsPerRay;
+  const std::string invalid = avr::Validate(settings);
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< "Invalid settings: " << invalid);
+    return;
+  }
+  if (!this->UpdateSceneTextures(ren, vol))
+  {
+    return;
+  }
+  if (static_cast<int>(in.Breakpoints.size()) > MaxBreakpoints)
+  {
+    this->RenderStock(ren, vol,
+      "transfer functions with more than " + std::to_string(MaxBreakpoints) + " breakpoints");
+    return;
+  }
+  this->FallbackReason.clear();
+
+  // One table sample distance for every step (a voxel): tau undoes its correction.
+  this->SetSampleDistance(static_cast<float>(in.VoxelSize));
+  this->InstallShader(vol);
+  in.Active = true;
+  in.UniformsSet = false;
+  in.Frame = in.Frame % VTK_INT_MAX + 1;
+  vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi("avr_frame", in.Frame);
+  in.Blocks->Activate();
+  this->Superclass::GPURender(ren, vol);
+  if (!in.UniformsSet)
+  {
+    // The superclass (re)built the program in that pass, without the event that sets our
+    // uniforms, and the shader drew nothing; bound again, the program gets them and draws.
+    this->Superclass::GPURender(ren, vol);
+  }
+  in.Blocks->Deactivate();
+  in.Active = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, void* data)
+{
+  vtkInternals& in = *this->Internals;
+  vtkShaderProgram* program = static_cast<vtkShaderProgram*>(data);
+  if (!in.Active || !program)
+  {
+    return;
+  }
+  const float voxel = static_cast<float>(in.VoxelSize);
+  program->SetUniformi("avr_uniformsFrame", in.Frame);
+  program->SetUniformf("avr_tolerance", static_cast<float>(this->Tolerance));
+  program->SetUniformf("avr_initialStep", static_cast<float>(this->InitialStep) * voxel);
+  program->SetUniformf("avr_minStep", static_cast<float>(this->MinStep) * voxel);
+  program->SetUniformf("avr_maxStep", static_cast<float>(this->MaxStep) * voxel);
+  program->SetUniformf("avr_riemannStep", static_cast<float>(this->RiemannStep) * voxel);
+  program->SetUniformi("avr_maxStepsPerRay", this->MaxStepsPerRay);
+  const glm::ivec3 dims = in.Model.GetField().GetDimensions();
+  const float dimensions[3] = { float(dims.x), float(dims.y), float(dims.z) };
+  program->SetUniform3f("avr_dimensions", dimensions);
+  program->SetUniform2f("avr_texelMap", in.TexelMap);
+  program->SetUniformf("avr_tauMax", static_cast<float>(in.TauMax));
+  program->SetUniformi("avr_blocks", in.Blocks->GetTextureUnit());
+  const float blockCount[3] = { float(in.BlockCount.x), float(in.BlockCount.y),
+    float(in.BlockCount.z) };
+  program->SetUniform3f("avr_blockCount", blockCount);
+  std::vector<float> breakpoints(in.Breakpoints);
+  breakpoints.resize(BreakpointSlots, NoBreakpoint);
+  program->SetUniform1fv("avr_breakpoints", BreakpointSlots, breakpoints.data());
+  in.UniformsSet = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->Blocks->ReleaseGraphicsResources(window);
+  this->Internals->BlocksFieldVersion = -1;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
+  os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
+  os << indent << "RiemannPlacement: " << (this->RiemannPlacement == MIDPOINT ? "Midpoint" : "Stock")
+     << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
+  os << indent << "MinStep: " << this->MinStep << " voxels\n";
+  os << indent << "MaxStep: " << this->MaxStep << " voxels\n";
+  os << indent << "RiemannStep: " << this->RiemannStep << " voxels\n";
+  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
+  os << indent << "ExactInterpolation: " << (this->ExactInterpolation ? "On" : "Off") << "\n";
+  os << indent << "EvaluationOutput: " << (this->EvaluationOutput ? "On" : "Off") << "\n";
+  os << indent << "FallbackReason: "
+     << (this->FallbackReason.empty() ? "(none)" : this->FallbackReason.c_str()) << "\n";
+}

@@ -1,0 +1,200 @@
+/**
+ * @class   vtkAdaptiveVolumeMapper
+ * @brief   GPU ray caster that integrates each ray to a tolerance by adaptive Simpson rules
+ *
+ * A drop-in replacement for vtkGPUVolumeRayCastMapper (it is a
+ * vtkOpenGLGPUVolumeRayCastMapper): VTK's ray-cast shader with its per-sample compositing
+ * replaced by one of the integrators of vtkAdaptiveVolumeIntegrator, in GLSL
+ * (Rendering/Shaders), with the same methods, parameters, defaults and algorithm:
+ *
+ * - RIEMANN: fixed step RiemannStep, midpoint samples (default) or, with
+ *   SetRiemannPlacementToStock(), the stock mapper's placement: then it gives the stock image.
+ * - COUPLED / DECOUPLED (default COUPLED): adaptive Simpson with the BUDGET (default) or
+ *   PAPER error control, from the true entry point of each ray, stopping when what is left
+ *   cannot change the pixel by Tolerance.
+ *
+ * Lengths are in voxel units (multiples of the smallest spacing). Tolerance, the steps and
+ * MaxStepsPerRay are uniforms: setting them re-renders without recompiling the shader, so
+ * their setters do not call Modified() (which makes the superclass rebuild its shader). The
+ * method, error control, placement, ExactInterpolation and EvaluationOutput select which GLSL
+ * is compiled: only the chosen method's code is in the shader.
+ *
+ * With ExactInterpolation on (the default) samples are interpolated in the shader from the
+ * eight texels in float: the texture unit's filtering is coarser than the tolerances asked for
+ * (on llvmpipe its weights are 8-bit: see TestAdaptiveVolumeMapperAgreement for the measured
+ * difference). Off, the texture unit filters, as in the stock mapper: with
+ * SetRiemannPlacementToStock() the RIEMANN method then gives the stock mapper's image.
+ * Nearest interpolation fetches one texel either way.
+ *
+ * What this integrator does not model falls back to the stock ray caster with one warning:
+ * blend modes other than composite, more than one component, shading, gradient opacity and 2D
+ * transfer functions, cropping, clipping planes, masks, oriented images, and transfer
+ * functions with more than GetMaxBreakpoints() breakpoints.
+ *
+ * With EvaluationOutput on, each pixel holds (evaluations, steps, truncated, 0) of its ray
+ * instead of colour, truncated being -1 where the ray stopped before its end without reaching
+ * the tolerance (MaxStepsPerRay, or a driver's own loop limit: llvmpipe ends all of a
+ * shader's loops after 65535 iterations together) and 0 elsewhere. Render on a black
+ * background and read it back as float (see vtkAdaptiveVolumeFloatCapture).
+ *
+ * @sa vtkAdaptiveVolumeIntegrator vtkAdaptiveVolumeFloatCapture
+ */
+#ifndef vtkAdaptiveVolumeMapper_h
+#define vtkAdaptiveVolumeMapper_h
+
+#include "AdaptiveVolumeRenderingModule.h" // For export macro
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+
+#include <string> // For FallbackReason
+
+class vtkShaderProgram;
+
+class ADAPTIVEVOLUMERENDERING_EXPORT vtkAdaptiveVolumeMapper
+  : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkAdaptiveVolumeMapper* New();
+  vtkTypeMacro(vtkAdaptiveVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// vtkAdaptiveVolumeIntegrator's constants (REFERENCE is CPU only).
+  enum IntegrationMethods
+  {
+    RIEMANN = 0,
+    COUPLED = 1,
+    DECOUPLED = 2
+  };
+  enum ErrorControls
+  {
+    BUDGET = 0,
+    PAPER = 1
+  };
+  enum RiemannPlacements
+  {
+    MIDPOINT = 0,
+    STOCK = 1
+  };
+
+  ///@{
+  /**
+   * Integration method (default COUPLED). Changing it recompiles the shader.
+   */
+  vtkSetClampMacro(IntegrationMethod, int, RIEMANN, DECOUPLED);
+  vtkGetMacro(IntegrationMethod, int);
+  void SetIntegrationMethodToRiemann() { this->SetIntegrationMethod(RIEMANN); }
+  void SetIntegrationMethodToCoupled() { this->SetIntegrationMethod(COUPLED); }
+  void SetIntegrationMethodToDecoupled() { this->SetIntegrationMethod(DECOUPLED); }
+  const char* GetIntegrationMethodAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Error control of the adaptive methods (default BUDGET). Recompiles the shader.
+   */
+  vtkSetClampMacro(ErrorControl, int, BUDGET, PAPER);
+  vtkGetMacro(ErrorControl, int);
+  void SetErrorControlToBudget() { this->SetErrorControl(BUDGET); }
+  void SetErrorControlToPaper() { this->SetErrorControl(PAPER); }
+  const char* GetErrorControlAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Where the Riemann sum samples (default MIDPOINT). Recompiles the shader.
+   */
+  vtkSetClampMacro(RiemannPlacement, int, MIDPOINT, STOCK);
+  vtkGetMacro(RiemannPlacement, int);
+  void SetRiemannPlacementToMidpoint() { this->SetRiemannPlacement(MIDPOINT); }
+  void SetRiemannPlacementToStock() { this->SetRiemannPlacement(STOCK); }
+  ///@}
+
+  ///@{
+  /**
+   * The integration parameters, as vtkAdaptiveVolumeIntegrator's (lengths in voxel units).
+   * Uniforms: no shader rebuild, no Modified(). Checked when rendering: invalid values give
+   * an error and an empty image.
+   */
+  void SetTolerance(double v) { this->Tolerance = v; }
+  vtkGetMacro(Tolerance, double);
+  void SetInitialStep(double v) { this->InitialStep = v; }
+  vtkGetMacro(InitialStep, double);
+  void SetMinStep(double v) { this->MinStep = v; }
+  vtkGetMacro(MinStep, double);
+  void SetMaxStep(double v) { this->MaxStep = v; }
+  vtkGetMacro(MaxStep, double);
+  void SetRiemannStep(double v) { this->RiemannStep = v; }
+  vtkGetMacro(RiemannStep, double);
+  void SetMaxStepsPerRay(int v) { this->MaxStepsPerRay = v; }
+  vtkGetMacro(MaxStepsPerRay, int);
+  ///@}
+
+  ///@{
+  /**
+   * Interpolate samples in the shader, in float, from the eight texels (default on), or
+   * with the texture unit's filtering. Recompiles the shader.
+   */
+  vtkSetMacro(ExactInterpolation, bool);
+  vtkGetMacro(ExactInterpolation, bool);
+  vtkBooleanMacro(ExactInterpolation, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Output (evaluations, steps, truncated, 0) per pixel instead of colour (default off).
+   * Recompiles the shader.
+   */
+  vtkSetMacro(EvaluationOutput, bool);
+  vtkGetMacro(EvaluationOutput, bool);
+  vtkBooleanMacro(EvaluationOutput, bool);
+  ///@}
+
+  /// The most transfer-function breakpoints the GPU guard takes (a uniform array's size).
+  static int GetMaxBreakpoints();
+
+  /**
+   * Why the last render used the stock ray caster; empty when it used this integrator.
+   */
+  const char* GetFallbackReason() { return this->FallbackReason.c_str(); }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkAdaptiveVolumeMapper();
+  ~vtkAdaptiveVolumeMapper() override;
+
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+
+  int IntegrationMethod;
+  int ErrorControl;
+  int RiemannPlacement;
+  double Tolerance;
+  double InitialStep;
+  double MinStep;
+  double MaxStep;
+  double RiemannStep;
+  int MaxStepsPerRay;
+  bool ExactInterpolation = true;
+  bool EvaluationOutput = false;
+  std::string FallbackReason;
+
+private:
+  vtkAdaptiveVolumeMapper(const vtkAdaptiveVolumeMapper&) = delete;
+  void operator=(const vtkAdaptiveVolumeMapper&) = delete;
+
+  // What this integrator cannot render; empty if it can.
+  std::string FindFallbackReason(vtkRenderer* ren, vtkVolume* vol);
+  // The superclass's own rendering, warning once per reason.
+  void RenderStock(vtkRenderer* ren, vtkVolume* vol, const std::string& reason);
+  // The GLSL for the current settings, into the volume's shader property.
+  void InstallShader(vtkVolume* vol);
+  void RemoveShader(vtkVolume* vol);
+  // The min-max block texture and breakpoints, refreshed when the input or property changed.
+  bool UpdateSceneTextures(vtkRenderer* ren, vtkVolume* vol);
+  // UpdateShaderEvent handler: the uniforms of this integrator on the bound program.
+  void SetIntegratorUniforms(vtkObject* caller, unsigned long event, void* program);
+
+  struct vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif

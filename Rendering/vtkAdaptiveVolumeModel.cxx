@@ -1,0 +1,159 @@
+#include "vtkAdaptiveVolumeModel.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObject.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSetGet.h"
+#include "vtkVolumeProperty.h"
+
+#include <string>
+#include <vector>
+
+namespace
+{
+// Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
+// the linear default), which this model joins linearly.
+bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
+{
+  bool bends = false;
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double v[4];
+    f->GetNodeValue(i, v);
+    nodes.push_back({ v[0], glm::dvec3(v[1], v[1], v[1]) });
+    bends = bends || v[2] != 0.5 || v[3] != 0.0;
+  }
+  return bends;
+}
+
+bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
+{
+  bool bends = false;
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double v[6];
+    f->GetNodeValue(i, v);
+    nodes.push_back({ v[0], glm::dvec3(v[1], v[2], v[3]) });
+    bends = bends || v[4] != 0.5 || v[5] != 0.0;
+  }
+  return bends;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkObject* reporter)
+{
+  if (this->FieldValid && this->FieldSource == input && this->FieldTime == input->GetMTime() &&
+    this->FieldNearest == nearest)
+  {
+    return true;
+  }
+  this->FieldValid = false;
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  int dims[3];
+  input->GetDimensions(dims);
+  if (input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    vtkErrorWithObjectMacro(reporter, << "The input's extent is empty.");
+    return false;
+  }
+  if (!scalars)
+  {
+    vtkErrorWithObjectMacro(reporter, << "The input has no point scalars.");
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorWithObjectMacro(reporter,
+      << "The input scalars \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
+      << scalars->GetNumberOfComponents() << " components; exactly one is supported.");
+    return false;
+  }
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  if (direction && !direction->IsIdentity())
+  {
+    vtkErrorWithObjectMacro(reporter,
+      << "Oriented image data (a direction matrix other than identity) is not supported.");
+    return false;
+  }
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  std::vector<double> values(static_cast<size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    values[i] = scalars->GetTuple1(i);
+  }
+  int extent[6];
+  input->GetExtent(extent);
+  double origin[3], spacing[3];
+  input->GetOrigin(origin);
+  input->GetSpacing(spacing);
+  // World position of point (i, j, k) of the extent is origin + ijk * spacing.
+  const glm::dvec3 start(origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1],
+    origin[2] + extent[4] * spacing[2]);
+  std::string error;
+  if (!this->Field.Set(glm::ivec3(dims[0], dims[1], dims[2]), start,
+        glm::dvec3(spacing[0], spacing[1], spacing[2]), std::move(values), nearest, &error))
+  {
+    vtkErrorWithObjectMacro(reporter, << "Unusable input: " << error << ".");
+    return false;
+  }
+  scalars->GetRange(this->ScalarRange, 0);
+  this->FieldSource = input;
+  this->FieldTime = input->GetMTime();
+  this->FieldNearest = nearest;
+  this->FieldValid = true;
+  ++this->FieldVersion;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* reporter)
+{
+  if (this->TransferValid && this->TransferSource == p && this->TransferTime == p->GetMTime())
+  {
+    return true;
+  }
+  this->TransferValid = false;
+  std::vector<avr::TransferFunction::Node> opacity, color;
+  bool bends = ReadNodes(p->GetScalarOpacity(0), opacity);
+  bool clampColor = true;
+  if (p->GetColorChannels(0) == 1)
+  {
+    bends = ReadNodes(p->GetGrayTransferFunction(0), color) || bends;
+    clampColor = p->GetGrayTransferFunction(0)->GetClamping() != 0;
+  }
+  else
+  {
+    vtkColorTransferFunction* rgb = p->GetRGBTransferFunction(0);
+    bends = ReadNodes(rgb, color) || bends;
+    clampColor = rgb->GetClamping() != 0;
+    if (rgb->GetColorSpace() != VTK_CTF_RGB)
+    {
+      vtkWarningWithObjectMacro(reporter,
+        << "The colour transfer function interpolates in a space other than RGB; "
+           "this model interpolates RGB linearly between its nodes.");
+    }
+  }
+  if (bends)
+  {
+    vtkWarningWithObjectMacro(reporter,
+      << "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
+         "sharpness are joined linearly by this model.");
+  }
+  std::string error;
+  if (!this->Transfer.Set(std::move(opacity), p->GetScalarOpacity(0)->GetClamping() != 0,
+        std::move(color), clampColor, p->GetScalarOpacityUnitDistance(0), &error))
+  {
+    vtkErrorWithObjectMacro(reporter, << "Unusable volume property: " << error << ".");
+    return false;
+  }
+  this->TransferSource = p;
+  this->TransferTime = p->GetMTime();
+  this->TransferValid = true;
+  ++this->TransferVersion;
+  return true;
+}
