@@ -29,6 +29,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   WrappingPythonCore
   Python
   OPTIONAL_COMPONENTS
+  FiltersSources
   InteractionStyle
   TestingCore
   TestingRendering)
@@ -60,7 +61,8 @@ vtk_module_build(
   INSTALL_EXPORT      AdaptiveVolume
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/AdaptiveVolume"
   TEST_DIRECTORY_NAME "../Testing"
-  TEST_DATA_TARGET    AdaptiveVolumeTestData)
+  TEST_DATA_TARGET    AdaptiveVolumeTestData
+  TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 vtk_module_wrap_python(
   MODULES             ${modules}

@@ -346,6 +346,19 @@ void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
     return;
   }
+  if (vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput()))
+  {
+    int dims[3];
+    image->GetDimensions(dims);
+    if (dims[0] == 1 || dims[1] == 1 || dims[2] == 1)
+    {
+      vtkErrorMacro(<< "The input is " << dims[0] << " x " << dims[1] << " x " << dims[2]
+                    << " points: VTK's GPU ray caster draws no box for an axis with one point. "
+                       "Give it two (e.g. vtkImageResample) or use vtkAdaptiveVolumeIntegrator, "
+                       "which renders such an axis as a slab one spacing thick.");
+      return;
+    }
+  }
   const std::string reason = this->FindFallbackReason(ren, vol);
   if (!reason.empty())
   {

@@ -31,6 +31,9 @@
  * transfer functions, cropping, clipping planes, masks, oriented images, and transfer
  * functions with more than GetMaxBreakpoints() breakpoints.
  *
+ * A volume with one point along an axis is an error here (VTK's ray caster draws no box for
+ * it); vtkAdaptiveVolumeIntegrator renders it as a slab one spacing thick.
+ *
  * With EvaluationOutput on, each pixel holds (evaluations, steps, truncated, 0) of its ray
  * instead of colour, truncated being -1 where the ray stopped before its end without reaching
  * the tolerance (MaxStepsPerRay, or a driver's own loop limit: llvmpipe ends all of a

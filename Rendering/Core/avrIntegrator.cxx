@@ -430,9 +430,10 @@ RayResult IntegrateRiemann(const Scene& scene, const Ray& ray, const Settings& s
   glm::dvec3 color(0.0);
   const bool stock = settings.Placement == RiemannPlacement::Stock;
   // Midpoint: step k spans [t0 + k h, min(t0 + (k + 1) h, t1)], sampled at its middle.
-  // Stock: sample k >= 1 sits at t0 + k h and stands for a whole step h.
+  // Stock: sample k >= 1 sits at t0 + k h and stands for a whole step h; VTK takes the first
+  // even where it lies beyond the exit (the grid's clamped value there).
   const double L = ray.Length();
-  const long count = stock ? static_cast<long>(std::floor(L / h * (1.0 + StepRoundOff)))
+  const long count = stock ? std::max(1L, static_cast<long>(std::floor(L / h * (1.0 + StepRoundOff))))
                            : static_cast<long>(std::ceil(L / h * (1.0 - StepRoundOff)));
   for (long k = 0; k < count && T >= stopT; ++k)
   {

@@ -11,7 +11,8 @@ RayResult integrateRiemann(Ray ray)
   vec3 color = vec3(0.0);
   float L = ray.T1 - ray.T0;
 #if AVR_RIEMANN_STOCK
-  int count = int(floor(L / h * (1.0 + AVR_STEP_ROUND_OFF)));
+  // VTK takes the first sample even where it lies beyond the exit.
+  int count = max(1, int(floor(L / h * (1.0 + AVR_STEP_ROUND_OFF))));
 #else
   int count = int(ceil(L / h * (1.0 - AVR_STEP_ROUND_OFF)));
 #endif

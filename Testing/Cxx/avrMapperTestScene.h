@@ -1,0 +1,188 @@
+// What the GPU mapper's tests share: the datasets, a window with one mapper in it, the float
+// image of the window and the CPU reference image of the same view, and their comparison.
+#ifndef avrMapperTestScene_h
+#define avrMapperTestScene_h
+
+#include "vtkAdaptiveVolumeFloatCapture.h"
+#include "vtkAdaptiveVolumeImageComparison.h"
+#include "vtkAdaptiveVolumeIntegrator.h"
+#include "vtkAdaptiveVolumeMapper.h"
+#include "vtkAdaptiveVolumePresets.h"
+#include "vtkMarschnerLobbSource.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace avrtest
+{
+// Debian's mricron-data: the Colin27 T1 head, 181 x 217 x 181, 8-bit, 1 mm.
+constexpr const char* HeadFile = "/usr/share/mricron/templates/ch2.nii.gz";
+
+// What float readback and VTK's tables add to any GPU image, beyond the integrator's own
+// error: GPU and CPU integrating the same midpoint sum (h = 0.1 voxels) on the head differ by
+// at most 0.0013 in any channel, 8e-5 on average (TestAdaptiveVolumeMapperAgreement prints it).
+constexpr double FloatAndTableFloor = 1e-3;
+
+inline vtkSmartPointer<vtkImageData> MarschnerLobb(int size)
+{
+  vtkNew<vtkMarschnerLobbSource> source;
+  source->SetSize(size);
+  source->Update();
+  return source->GetOutput();
+}
+
+inline vtkSmartPointer<vtkImageData> Head()
+{
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(HeadFile);
+  reader->Update();
+  return reader->GetOutput();
+}
+
+// A property with a named preset over the data's range and trilinear interpolation.
+inline vtkSmartPointer<vtkVolumeProperty> Property(const char* preset, vtkImageData* data)
+{
+  double range[2];
+  data->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  vtkAdaptiveVolumePresets::Apply(preset, property, range[0], range[1]);
+  return property;
+}
+
+// The one render window of the process: Xlib sometimes aborts when a second window is made
+// after the first is destroyed.
+inline vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
+  return window;
+}
+
+// One renderer with one volume drawn by an adaptive mapper, black background, in the shared
+// window.
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window = SharedWindow();
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkAdaptiveVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkAdaptiveVolumeFloatCapture> Capture;
+
+  Scene(vtkImageData* data, vtkVolumeProperty* property, int width, int height)
+  {
+    this->Window->SetSize(width, height);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0.0, 0.0, 0.0);
+    this->Mapper->SetInputData(data);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Capture->SetRenderer(this->Renderer);
+  }
+
+  ~Scene()
+  {
+    this->Renderer->ReleaseGraphicsResources(this->Window);
+    this->Window->RemoveRenderer(this->Renderer);
+  }
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // An oblique view of the whole volume: azimuth and elevation in degrees.
+  void View(double azimuth, double elevation, bool parallel)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetParallelProjection(parallel);
+    this->Renderer->ResetCamera();
+    camera->Azimuth(azimuth);
+    camera->Elevation(elevation);
+    camera->OrthogonalizeViewUp();
+    this->Renderer->ResetCamera();
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  // The window's float colour ("RGBA", premultiplied), a copy.
+  vtkSmartPointer<vtkImageData> Colour()
+  {
+    vtkNew<vtkImageData> copy;
+    copy->DeepCopy(this->Capture->Capture());
+    return copy;
+  }
+
+  // Mean evaluations per pixel over the pixels \p reference covers; the number of truncated
+  // rays in \p truncated.
+  double Evaluations(vtkImageData* reference, int* truncated)
+  {
+    this->Mapper->EvaluationOutputOn();
+    vtkImageData* counts = this->Capture->Capture();
+    this->Mapper->EvaluationOutputOff();
+    vtkDataArray* rgba = counts->GetPointData()->GetScalars();
+    vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
+    double sum = 0.0;
+    vtkIdType n = 0;
+    *truncated = 0;
+    for (vtkIdType p = 0; p < rgba->GetNumberOfTuples(); ++p)
+    {
+      if (covered->GetTuple1(p) > 0.0)
+      {
+        sum += rgba->GetComponent(p, 0);
+        ++n;
+      }
+      *truncated += rgba->GetComponent(p, 2) < 0.0 ? 1 : 0;
+    }
+    return n > 0 ? sum / n : 0.0;
+  }
+
+  // The CPU reference image of the renderer's current view and size.
+  vtkSmartPointer<vtkImageData> Reference()
+  {
+    vtkNew<vtkAdaptiveVolumeIntegrator> integrator;
+    integrator->SetInputData(this->Mapper->GetInput());
+    integrator->SetVolumeProperty(this->Volume->GetProperty());
+    integrator->SetCamera(this->Renderer->GetActiveCamera());
+    const int* size = this->Window->GetSize();
+    integrator->SetOutputSize(size[0], size[1]);
+    integrator->SetIntegrationMethodToReference();
+    integrator->Update();
+    vtkNew<vtkImageData> copy;
+    copy->DeepCopy(integrator->GetOutput());
+    return copy;
+  }
+};
+
+// Compares at tolerance + FloatAndTableFloor, prints the per-channel percentages within and
+// the largest error, and returns the worst channel's fraction within.
+inline double Agreement(const std::string& label, vtkImageData* image, vtkImageData* reference,
+  double tolerance, double floor = FloatAndTableFloor)
+{
+  vtkNew<vtkAdaptiveVolumeImageComparison> comparison;
+  comparison->Compare(image, reference, tolerance + floor);
+  double worst = 1.0;
+  std::printf("  %-44s within eps + %.4g: R %6.2f%%  G %6.2f%%  B %6.2f%%  A %6.2f%%   max %.4f\n",
+    label.c_str(), floor, 100.0 * (1.0 - comparison->GetFractionAbove(0)),
+    100.0 * (1.0 - comparison->GetFractionAbove(1)), 100.0 * (1.0 - comparison->GetFractionAbove(2)),
+    100.0 * (1.0 - comparison->GetFractionAbove(3)), std::max(std::max(comparison->GetMaxError(0),
+      comparison->GetMaxError(1)), std::max(comparison->GetMaxError(2), comparison->GetMaxError(3))));
+  for (int c = 0; c < 4; ++c)
+  {
+    worst = std::min(worst, 1.0 - comparison->GetFractionAbove(c));
+  }
+  return worst;
+}
+} // namespace avrtest
+
+#endif
