@@ -1,4 +1,5 @@
-# The main job of the README: render the default dataset with the CPU path.
+# The main job of the README: render the default dataset with the GPU mapper, beside the CPU
+# reference.
 add_executable(AdaptiveVolumeDemo Cxx/AdaptiveVolumeDemo.cxx)
 target_link_libraries(AdaptiveVolumeDemo PRIVATE
   AdaptiveVolume::Rendering
@@ -6,4 +7,8 @@ target_link_libraries(AdaptiveVolumeDemo PRIVATE
   VTK::CommonCore
   VTK::CommonSystem
   VTK::IOImage
-  VTK::RenderingCore)
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS AdaptiveVolumeDemo
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

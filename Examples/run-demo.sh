@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The README's main job: set up and build if needed, then render the embedded default dataset
-# (Marschner-Lobb 64^3) with the CPU integrator; images and montage go to demo-output/.
+# (Marschner-Lobb 64^3) with the GPU mapper beside the CPU reference (on an X server of its
+# own: Xvfb, Mesa llvmpipe); images and montage go to demo-output/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
+source "$avr_root/Module/xvfb.sh"
 "$avr_build/bin/AdaptiveVolumeDemo" --out "${1:-$avr_root/demo-output}"

@@ -1,8 +1,10 @@
 #include "vtkAdaptiveVolumeFloatCapture.h"
 
+#include "vtkAdaptiveVolumeMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkFramebufferPass.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPixelBufferObject.h"
@@ -16,6 +18,7 @@
 
 vtkStandardNewMacro(vtkAdaptiveVolumeFloatCapture);
 vtkCxxSetObjectMacro(vtkAdaptiveVolumeFloatCapture, Renderer, vtkRenderer);
+vtkCxxSetObjectMacro(vtkAdaptiveVolumeFloatCapture, Mapper, vtkAdaptiveVolumeMapper);
 
 //------------------------------------------------------------------------------
 vtkAdaptiveVolumeFloatCapture::vtkAdaptiveVolumeFloatCapture()
@@ -31,12 +34,13 @@ vtkAdaptiveVolumeFloatCapture::vtkAdaptiveVolumeFloatCapture()
 vtkAdaptiveVolumeFloatCapture::~vtkAdaptiveVolumeFloatCapture()
 {
   this->SetRenderer(nullptr);
+  this->SetMapper(nullptr);
   this->Pass->Delete();
   this->Image->Delete();
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkAdaptiveVolumeFloatCapture::Capture()
+vtkSmartPointer<vtkFloatArray> vtkAdaptiveVolumeFloatCapture::RenderFloat(int& width, int& height)
 {
   vtkRenderer* ren = this->Renderer;
   vtkOpenGLRenderWindow* window =
@@ -61,8 +65,8 @@ vtkImageData* vtkAdaptiveVolumeFloatCapture::Capture()
     vtkErrorMacro(<< "The framebuffer pass has no RGBA colour texture.");
     return nullptr;
   }
-  const int width = static_cast<int>(texture->GetWidth());
-  const int height = static_cast<int>(texture->GetHeight());
+  width = static_cast<int>(texture->GetWidth());
+  height = static_cast<int>(texture->GetHeight());
   vtkPixelBufferObject* pixels = texture->Download();
   const float* data = pixels ? static_cast<const float*>(pixels->MapPackedBuffer()) : nullptr;
   if (!data)
@@ -74,8 +78,7 @@ vtkImageData* vtkAdaptiveVolumeFloatCapture::Capture()
     }
     return nullptr;
   }
-  vtkNew<vtkFloatArray> rgba;
-  rgba->SetName("RGBA");
+  auto rgba = vtkSmartPointer<vtkFloatArray>::New();
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   std::copy(data, data + 4 * static_cast<size_t>(width) * height, rgba->GetPointer(0));
@@ -83,10 +86,45 @@ vtkImageData* vtkAdaptiveVolumeFloatCapture::Capture()
   pixels->Delete();
   // The pass's framebuffer is made again for the next capture: none outlives the window.
   this->Pass->ReleaseGraphicsResources(window);
+  return rgba;
+}
 
+//------------------------------------------------------------------------------
+vtkImageData* vtkAdaptiveVolumeFloatCapture::Capture()
+{
+  this->TruncatedRays = 0;
+  int width = 0, height = 0;
+  vtkSmartPointer<vtkFloatArray> rgba = this->RenderFloat(width, height);
+  if (!rgba)
+  {
+    return nullptr;
+  }
+  rgba->SetName("RGBA");
   this->Image->Initialize();
   this->Image->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   this->Image->GetPointData()->SetScalars(rgba);
+  if (this->Mapper)
+  {
+    // Counts per pixel: (evaluations, steps, -1 if truncated, 0), added to a black background.
+    const bool wasOn = this->Mapper->GetEvaluationOutput();
+    this->Mapper->EvaluationOutputOn();
+    int w = 0, h = 0;
+    vtkSmartPointer<vtkFloatArray> counts = this->RenderFloat(w, h);
+    this->Mapper->SetEvaluationOutput(wasOn);
+    if (!counts || w != width || h != height)
+    {
+      return nullptr;
+    }
+    vtkNew<vtkIntArray> evaluations;
+    evaluations->SetName("Evaluations");
+    evaluations->SetNumberOfTuples(counts->GetNumberOfTuples());
+    for (vtkIdType p = 0; p < counts->GetNumberOfTuples(); ++p)
+    {
+      evaluations->SetValue(p, static_cast<int>(counts->GetComponent(p, 0)));
+      this->TruncatedRays += counts->GetComponent(p, 2) < 0.0 ? 1 : 0;
+    }
+    this->Image->GetPointData()->AddArray(evaluations);
+  }
   return this->Image;
 }
 
@@ -95,4 +133,6 @@ void vtkAdaptiveVolumeFloatCapture::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Renderer: " << this->Renderer << "\n";
+  os << indent << "Mapper: " << this->Mapper << "\n";
+  os << indent << "TruncatedRays: " << this->TruncatedRays << "\n";
 }

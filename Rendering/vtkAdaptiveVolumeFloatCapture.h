@@ -9,6 +9,10 @@
  * that vtkAdaptiveVolumeImageComparison compares the two). The renderer's own pass is restored
  * afterwards.
  *
+ * With a mapper set (SetMapper()), each capture also renders that vtkAdaptiveVolumeMapper's
+ * evaluation counts (EvaluationOutput) and adds them as the "Evaluations" array, as the CPU
+ * integrator's output has it, and counts the rays it truncated (GetTruncatedRays()).
+ *
  * Each capture renders one ordinary frame before the float one: in VTK 9.1 a GPU mapper's
  * first frame through a framebuffer pass draws nothing, and its later ones then stay empty.
  */
@@ -17,7 +21,10 @@
 
 #include "AdaptiveVolumeRenderingModule.h" // For export macro
 #include "vtkObject.h"
+#include "vtkSmartPointer.h" // For RenderFloat
 
+class vtkFloatArray;
+class vtkAdaptiveVolumeMapper;
 class vtkFramebufferPass;
 class vtkImageData;
 class vtkRenderer;
@@ -37,6 +44,17 @@ public:
   vtkGetObjectMacro(Renderer, vtkRenderer);
   ///@}
 
+  ///@{
+  /**
+   * The mapper whose evaluation counts each capture adds (default none).
+   */
+  void SetMapper(vtkAdaptiveVolumeMapper* mapper);
+  vtkGetObjectMacro(Mapper, vtkAdaptiveVolumeMapper);
+  ///@}
+
+  /// Rays the mapper truncated in the last capture (0 without a mapper).
+  vtkGetMacro(TruncatedRays, vtkIdType);
+
   /**
    * Renders the window and returns the renderer's float colour, or nullptr (with an error)
    * if it cannot. The image belongs to this object and is overwritten by the next capture.
@@ -48,10 +66,15 @@ protected:
   ~vtkAdaptiveVolumeFloatCapture() override;
 
   vtkRenderer* Renderer = nullptr;
+  vtkAdaptiveVolumeMapper* Mapper = nullptr;
+  vtkIdType TruncatedRays = 0;
   vtkFramebufferPass* Pass;
   vtkImageData* Image;
 
 private:
+  // One float frame of the renderer, or nullptr.
+  vtkSmartPointer<vtkFloatArray> RenderFloat(int& width, int& height);
+
   vtkAdaptiveVolumeFloatCapture(const vtkAdaptiveVolumeFloatCapture&) = delete;
   void operator=(const vtkAdaptiveVolumeFloatCapture&) = delete;
 };

@@ -1,11 +1,14 @@
 // The README's main job: renders the embedded default dataset (Marschner-Lobb 64^3) with the
-// CPU integrator, coupled epsilon = 0.005 against Riemann h = 0.5 and the reference, for a
-// smooth and a spike transfer function; writes the images and a montage with error maps, and
-// prints a speed/error table.
+// GPU mapper (vtkAdaptiveVolumeMapper, read back as float), coupled epsilon = 0.005 against
+// Riemann h = 0.5, beside the CPU reference of the same view, for a smooth and a spike transfer
+// function; writes the images and a montage with error maps, and prints a speed/error table
+// (the CPU integrator's coupled run included).
 //
 //   AdaptiveVolumeDemo [--out DIR] [--size PIXELS] [--volume POINTS]
+#include "vtkAdaptiveVolumeFloatCapture.h"
 #include "vtkAdaptiveVolumeImageComparison.h"
 #include "vtkAdaptiveVolumeIntegrator.h"
+#include "vtkAdaptiveVolumeMapper.h"
 #include "vtkAdaptiveVolumePresets.h"
 #include "vtkMarschnerLobbSource.h"
 
@@ -15,8 +18,11 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -32,6 +38,7 @@ namespace
 {
 constexpr double DemoTolerance = 0.005;
 constexpr double DemoRiemannStep = 0.5;
+constexpr int TimedFrames = 3; // the median of these, after one untimed frame
 
 struct Run
 {
@@ -50,6 +57,39 @@ Run Render(vtkAdaptiveVolumeIntegrator* integrator, const std::string& label)
   Run run{ label, vtkSmartPointer<vtkImageData>::New(), timer->GetElapsedTime() };
   run.Image->DeepCopy(integrator->GetOutput());
   return run;
+}
+
+// The GPU mapper's image (float, with its evaluation counts) and the median time of a frame.
+Run Render(vtkRenderWindow* window, vtkAdaptiveVolumeFloatCapture* capture, const std::string& label)
+{
+  window->Render();
+  std::vector<double> seconds;
+  for (int k = 0; k < TimedFrames; ++k)
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    window->Render();
+    timer->StopTimer();
+    seconds.push_back(timer->GetElapsedTime());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  Run run{ label, vtkSmartPointer<vtkImageData>::New(), seconds[TimedFrames / 2] };
+  run.Image->DeepCopy(capture->Capture());
+  return run;
+}
+
+// The OpenGL renderer string (e.g. llvmpipe), from the window's capabilities report.
+std::string RendererName(vtkRenderWindow* window)
+{
+  const std::string report = window->ReportCapabilities() ? window->ReportCapabilities() : "";
+  const std::string key = "OpenGL renderer string:";
+  const size_t at = report.find(key);
+  if (at == std::string::npos)
+  {
+    return "unknown";
+  }
+  const size_t begin = report.find_first_not_of(' ', at + key.size());
+  return report.substr(begin, report.find('\n', begin) - begin);
 }
 
 // Premultiplied RGBA over black, as 8-bit RGB.
@@ -159,12 +199,30 @@ int main(int argc, char* argv[])
   integrator->SetCamera(camera);
   integrator->SetOutputSize(size, size);
   integrator->SetTolerance(DemoTolerance);
-  integrator->SetRiemannStep(DemoRiemannStep);
 
-  std::printf("Marschner-Lobb %d^3, %d x %d rays, CPU integrator, tolerance %g\n\n", volume,
-    size, size, DemoTolerance);
-  std::printf("| transfer function | method | time (s) | time / Riemann | evaluations per ray (rays "
-              "that meet the volume) | rays > eps (R, G, B, A) %% | max error |\n");
+  vtkNew<vtkAdaptiveVolumeMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  mapper->SetTolerance(DemoTolerance);
+  mapper->SetRiemannStep(DemoRiemannStep);
+  vtkNew<vtkVolume> prop;
+  prop->SetMapper(mapper);
+  prop->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetActiveCamera(camera);
+  renderer->AddVolume(prop);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  vtkNew<vtkAdaptiveVolumeFloatCapture> capture;
+  capture->SetRenderer(renderer);
+  capture->SetMapper(mapper);
+  window->Render();
+
+  std::printf("Marschner-Lobb %d^3, %d x %d rays, tolerance %g; OpenGL renderer: %s\n\n", volume,
+    size, size, DemoTolerance, RendererName(window).c_str());
+  std::printf("| transfer function | path | method | time (s) | evaluations per ray (rays that "
+              "meet the volume) | rays > eps (R, G, B, A) %% | max error |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
 
   const int panels = 5;
@@ -175,20 +233,23 @@ int main(int argc, char* argv[])
     vtkAdaptiveVolumePresets::Apply(presets[row], property);
     integrator->SetIntegrationMethodToReference();
     const Run reference = Render(integrator, "Reference");
-    integrator->SetIntegrationMethodToRiemann();
-    const Run riemann = Render(integrator, "Riemann h=0.5");
     integrator->SetIntegrationMethodToCoupled();
-    integrator->SetErrorControlToBudget();
-    const Run coupled = Render(integrator, "Coupled eps=0.005");
+    const Run cpuCoupled = Render(integrator, "Coupled eps=0.005");
+    mapper->SetIntegrationMethodToRiemann();
+    const Run riemann = Render(window, capture, "Riemann h=0.5");
+    mapper->SetIntegrationMethodToCoupled();
+    const Run coupled = Render(window, capture, "Coupled eps=0.005");
 
     std::vector<std::vector<unsigned char>> tiles(panels);
-    const Run* runs[3] = { &reference, &riemann, &coupled };
-    for (int k = 0; k < 3; ++k)
+    const Run* runs[4] = { &reference, &cpuCoupled, &riemann, &coupled };
+    const char* paths[4] = { "CPU", "CPU", "GPU", "GPU" };
+    for (int k = 0; k < 4; ++k)
     {
-      ToRGB(runs[k]->Image, size, size, tiles[k]);
       std::string name = runs[k]->Label.substr(0, runs[k]->Label.find(' '));
       std::transform(name.begin(), name.end(), name.begin(), ::tolower);
-      WritePNG(out + "/" + presets[row] + "-" + name + ".png", tiles[k], size, size);
+      std::vector<unsigned char> rgb;
+      ToRGB(runs[k]->Image, size, size, rgb);
+      WritePNG(out + "/" + presets[row] + "-" + paths[k] + "-" + name + ".png", rgb, size, size);
       vtkNew<vtkAdaptiveVolumeImageComparison> comparison;
       comparison->Compare(runs[k]->Image, reference.Image, DemoTolerance);
       double maxError = 0.0;
@@ -196,13 +257,15 @@ int main(int argc, char* argv[])
       {
         maxError = std::max(maxError, comparison->GetMaxError(c));
       }
-      std::printf("| %s | %s | %.2f | %.2f | %.1f | %.2f, %.2f, %.2f, %.2f | %.2e |\n",
-        presets[row], runs[k]->Label.c_str(), runs[k]->Seconds,
-        runs[k]->Seconds / riemann.Seconds, comparison->GetMeanEvaluations(),
-        100.0 * comparison->GetFractionAbove(0), 100.0 * comparison->GetFractionAbove(1),
-        100.0 * comparison->GetFractionAbove(2), 100.0 * comparison->GetFractionAbove(3),
-        maxError);
+      std::printf("| %s | %s | %s | %.2f | %.1f | %.2f, %.2f, %.2f, %.2f | %.2e |\n",
+        presets[row], paths[k], runs[k]->Label.c_str(), runs[k]->Seconds,
+        comparison->GetMeanEvaluations(), 100.0 * comparison->GetFractionAbove(0),
+        100.0 * comparison->GetFractionAbove(1), 100.0 * comparison->GetFractionAbove(2),
+        100.0 * comparison->GetFractionAbove(3), maxError);
     }
+    ToRGB(reference.Image, size, size, tiles[0]);
+    ToRGB(riemann.Image, size, size, tiles[1]);
+    ToRGB(coupled.Image, size, size, tiles[2]);
     ToErrorMap(riemann.Image, reference.Image, size, size, tiles[3]);
     ToErrorMap(coupled.Image, reference.Image, size, size, tiles[4]);
     // The montage's rows run bottom-up in VTK's image order: the first preset goes on top.
@@ -217,8 +280,10 @@ int main(int argc, char* argv[])
     }
   }
   WritePNG(out + "/demo.png", montage, panels * size, 2 * size);
-  std::printf("\nColumns of %s/demo.png: reference, Riemann h=0.5, coupled eps=0.005, then the "
-              "largest channel error of Riemann and of coupled (grey up to eps, red above).\n",
-    out.c_str());
+  std::printf("\nColumns of %s/demo.png: the CPU reference, the GPU mapper's Riemann h=0.5 and "
+              "coupled eps=0.005, then the largest channel error of those two (grey up to eps, "
+              "red above).\nTimes: the CPU integrator's Update(), the median of %d window "
+              "renders for the GPU mapper; compare within a path.\n",
+    out.c_str(), TimedFrames);
   return 0;
 }

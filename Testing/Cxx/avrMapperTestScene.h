@@ -123,28 +123,16 @@ struct Scene
     return copy;
   }
 
-  // Mean evaluations per pixel over the pixels \p reference covers; the number of truncated
+  // Mean evaluations per ray over the pixels \p reference covers; the number of truncated
   // rays in \p truncated.
   double Evaluations(vtkImageData* reference, int* truncated)
   {
-    this->Mapper->EvaluationOutputOn();
-    vtkImageData* counts = this->Capture->Capture();
-    this->Mapper->EvaluationOutputOff();
-    vtkDataArray* rgba = counts->GetPointData()->GetScalars();
-    vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
-    double sum = 0.0;
-    vtkIdType n = 0;
-    *truncated = 0;
-    for (vtkIdType p = 0; p < rgba->GetNumberOfTuples(); ++p)
-    {
-      if (covered->GetTuple1(p) > 0.0)
-      {
-        sum += rgba->GetComponent(p, 0);
-        ++n;
-      }
-      *truncated += rgba->GetComponent(p, 2) < 0.0 ? 1 : 0;
-    }
-    return n > 0 ? sum / n : 0.0;
+    this->Capture->SetMapper(this->Mapper);
+    vtkNew<vtkAdaptiveVolumeImageComparison> comparison;
+    comparison->Compare(this->Capture->Capture(), reference, 1.0);
+    *truncated = static_cast<int>(this->Capture->GetTruncatedRays());
+    this->Capture->SetMapper(nullptr);
+    return comparison->GetMeanEvaluations();
   }
 
   // The CPU reference image of the renderer's current view and size.

@@ -1,8 +1,16 @@
 # Python tests run with Debian's interpreter (the one that owns python3-vtk9) and find the
-# wrapped package in the build tree.
-foreach (test IN ITEMS TestIntegratorAPI)
+# wrapped package in the build tree. Each gets the baseline and temporary directories.
+foreach (test IN ITEMS TestAdaptiveVolumeMapper TestIntegratorAPI)
   add_test(NAME AdaptiveVolumePython-${test}
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
+      "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline" "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(AdaptiveVolumePython-${test} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 endforeach ()
+
+# The Python example runs as documented.
+add_test(NAME AdaptiveVolumePython-ExampleRenderVolume
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/render_volume.png")
+set_tests_properties(AdaptiveVolumePython-ExampleRenderVolume PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")

@@ -171,5 +171,5 @@ class TestIntegratorAPI(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    result = unittest.main(exit=False, verbosity=2).result
+    result = unittest.main(argv=sys.argv[:1], exit=False, verbosity=2).result
     sys.exit(0 if result.wasSuccessful() else 1)

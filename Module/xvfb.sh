@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Sourced by the scripts that render: starts an X server of their own (Xvfb, Mesa's llvmpipe)
+# on a free display, exports DISPLAY, and stops the server when the script exits. Debian's
+# VTK 9.1 has no OSMesa or EGL window, so rendering needs one.
+avr_display=""
+for n in $(seq 90 140); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then avr_display=":$n"; break; fi
+done
+[ -n "$avr_display" ] || { echo "no free X display number for Xvfb" >&2; exit 1; }
+Xvfb "$avr_display" -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
+avr_xvfb_pid=$!
+trap 'kill "$avr_xvfb_pid" 2>/dev/null; wait "$avr_xvfb_pid" 2>/dev/null || true' EXIT
+for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${avr_display#:}" ] && break; sleep 0.1; done
+export DISPLAY="$avr_display"
