@@ -13,8 +13,8 @@
 namespace
 {
 constexpr double RequiredFraction = 0.99;
-// VTK's opacity table has 1024 entries over the data range: the spike, 0.02 of the range wide,
-// spans 20 of them and its peak falls between two. Measured here as the difference of GPU
+// VTK's opacity table is linear between entries (at least 1024 over the data range): the spike,
+// 0.02 of the range wide, spans some 20 of them and its peak falls between two. Measured here as the difference of GPU
 // and CPU integrating the same midpoint sum; it must stay below this.
 constexpr double SpikeTableFloorBound = 0.02;
 // The band's ramp into alpha = 1 is steep in tau = -ln(1 - alpha): the table's linear
