@@ -30,6 +30,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   Python
   OPTIONAL_COMPONENTS
   FiltersSources
+  ImagingCore
   InteractionStyle
   TestingCore
   TestingRendering)

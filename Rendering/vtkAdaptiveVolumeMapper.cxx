@@ -17,7 +17,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -170,10 +169,6 @@ std::string vtkAdaptiveVolumeMapper::FindFallbackReason(vtkRenderer*, vtkVolume*
   if (this->GetCropping())
   {
     return "cropping";
-  }
-  if (this->GetClippingPlanes() && this->GetClippingPlanes()->GetNumberOfItems() > 0)
-  {
-    return "clipping planes";
   }
   if (this->GetMaskInput())
   {

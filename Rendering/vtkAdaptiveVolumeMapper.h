@@ -28,8 +28,10 @@
  *
  * What this integrator does not model falls back to the stock ray caster with one warning:
  * blend modes other than composite, more than one component, shading, gradient opacity and 2D
- * transfer functions, cropping, clipping planes, masks, oriented images, and transfer
- * functions with more than GetMaxBreakpoints() breakpoints.
+ * transfer functions, cropping, masks, oriented images, and transfer functions with more than
+ * GetMaxBreakpoints() breakpoints. Clipping planes are honoured: each ray integrates the
+ * segment VTK's ray set-up leaves between them (and between the volume's box, the near plane
+ * and opaque geometry).
  *
  * A volume with one point along an axis is an error here (VTK's ray caster draws no box for
  * it); vtkAdaptiveVolumeIntegrator renders it as a slab one spacing thick.

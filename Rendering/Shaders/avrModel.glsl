@@ -65,20 +65,23 @@ struct BlockRange
   float MaxSlope;
 };
 
-// The ray of this fragment: from where VTK's box (or near plane) is entered, along VTK's
-// marching direction, to the volume's exit or the opaque geometry in the depth buffer.
+// The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
+// plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
+// the opaque geometry in the depth buffer or a clipping plane (g_rayTermination).
 bool makeRay(out Ray ray)
 {
   // g_dirStep is one in_sampleDistance of dataset length, in texture coordinates; texel i
   // is centred at (i + 0.5) / N.
   vec3 texPerLength = g_dirStep / in_sampleDistance;
+  float lengthSquared = dot(texPerLength, texPerLength);
   ray.IndexOrigin = ip_textureCoords.xyz * avr_dimensions - 0.5;
   ray.IndexDirection = texPerLength * avr_dimensions;
   // The grid's box; an axis with one point is a slab one spacing thick.
   vec3 lo = mix(vec3(0.0), vec3(-0.5), lessThan(avr_dimensions, vec3(1.5)));
   vec3 hi = max(avr_dimensions - 1.0, vec3(0.5));
-  float t0 = 0.0;
-  float t1 = 1e30;
+  float t0 = dot(g_rayOrigin - g_rayJitter - ip_textureCoords.xyz, texPerLength) / lengthSquared;
+  float t1 = dot(g_rayTermination - ip_textureCoords.xyz, texPerLength) / lengthSquared;
+  t0 = max(t0, 0.0);
   for (int k = 0; k < 3; ++k)
   {
     float d = ray.IndexDirection[k];
@@ -95,9 +98,6 @@ bool makeRay(out Ray ray)
     t0 = max(t0, min(a, b));
     t1 = min(t1, max(a, b));
   }
-  // Opaque geometry: g_rayTermination is the depth buffer's point on this ray.
-  vec3 toDepth = g_rayTermination - ip_textureCoords.xyz;
-  t1 = min(t1, dot(toDepth, texPerLength) / dot(texPerLength, texPerLength));
   ray.T0 = t0;
   ray.T1 = t1;
   return t1 > t0;

@@ -1,12 +1,19 @@
 // What a user of the stock mapper relies on, and the mapper's own promises: changing a
-// tolerance or a step re-renders without a new shader program, changing the method builds one;
+// tolerance or a step re-renders without a new shader program, changing the method builds one
+// that holds that method's code only;
 // a user's replacement on another tag still applies; renders after a resize and after
 // ReleaseGraphicsResources() agree with the first; what the integrator does not model falls
-// back to the stock ray caster with one warning; bad settings are errors and a missing input
+// back to the stock ray caster with one warning (blend mode, cropping, shading), and a
+// clipping plane gives the integral over what it keeps; bad settings are errors and a missing input
 // draws nothing, never a crash. PrintSelf prints every setting.
 #include "avrMapperTestScene.h"
 
 #include "vtkExecutive.h"
+#include "vtkExtractVOI.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkShaderProperty.h"
@@ -98,9 +105,18 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   vtkSmartPointer<vtkImageData> finer = scene.Colour();
   Expect(program && spy->Program == program && Difference(first, finer) > 0.0,
     "new tolerance and step: new image, same shader program");
+  auto source = [&spy]() { return std::string(spy->Program->GetFragmentShader()->GetSource()); };
+  Expect(source().find("integrateAdaptive") != std::string::npos &&
+      source().find("integrateRiemann") == std::string::npos,
+    "the adaptive shader holds no Riemann code");
   mapper->SetIntegrationMethodToDecoupled();
   scene.Colour();
   Expect(spy->Program != program, "new method: new shader program");
+  mapper->SetIntegrationMethodToRiemann();
+  scene.Colour();
+  Expect(source().find("integrateRiemann") != std::string::npos &&
+      source().find("integrateAdaptive") == std::string::npos,
+    "the Riemann shader holds no adaptive code");
 
   // A user's own replacement on another tag: halve the colour at the end of the ray cast.
   mapper->SetIntegrationMethodToCoupled();
@@ -122,6 +138,59 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   Expect(Difference(resized, plain) < 1e-6 && Difference(released, plain) < 1e-6,
     "after a resize and after ReleaseGraphicsResources, the same image");
 
+  // A clipping plane keeps x >= 16: the CPU reference of that half of the grid.
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(16.0, 0.0, 0.0);
+    plane->SetNormal(1.0, 0.0, 0.0);
+    vtkNew<vtkPlaneCollection> planes;
+    planes->AddItem(plane);
+    mapper->SetClippingPlanes(planes);
+    mapper->SetTolerance(0.005);
+    vtkSmartPointer<vtkImageData> clipped = scene.Colour();
+    vtkNew<vtkExtractVOI> half;
+    half->SetInputData(data);
+    half->SetVOI(16, 31, 0, 31, 0, 31);
+    half->Update();
+    vtkNew<vtkAdaptiveVolumeIntegrator> reference;
+    reference->SetInputConnection(half->GetOutputPort());
+    reference->SetVolumeProperty(property);
+    reference->SetCamera(scene.Renderer->GetActiveCamera());
+    reference->SetOutputSize(48, 40);
+    reference->SetIntegrationMethodToReference();
+    reference->Update();
+    avrtest::Agreement("clipped at x = 16, eps 0.005", clipped, reference->GetOutput(), 0.005);
+    // With clipping planes VTK's ray set-up discards the fragments whose first stock sample,
+    // one sample distance (a voxel here) in, lies outside the box: grazing rays, which must be
+    // few. Of the pixels drawn, 99% must be within eps + floor.
+    vtkDataArray* gpu = clipped->GetPointData()->GetScalars();
+    vtkDataArray* cpu = reference->GetOutput()->GetPointData()->GetScalars();
+    vtkIdType drawn = 0, drawnOff = 0, discarded = 0;
+    for (vtkIdType p = 0; p < gpu->GetNumberOfTuples(); ++p)
+    {
+      if (gpu->GetComponent(p, 3) == 0.0)
+      {
+        discarded += cpu->GetComponent(p, 3) > avrtest::FloatAndTableFloor ? 1 : 0;
+        continue;
+      }
+      double off = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        off = std::max(off, std::abs(gpu->GetComponent(p, c) - cpu->GetComponent(p, c)));
+      }
+      ++drawn;
+      drawnOff += off > 0.005 + avrtest::FloatAndTableFloor ? 1 : 0;
+    }
+    std::printf("  clipped: %lld pixels drawn, %lld of them off; %lld discarded\n",
+      static_cast<long long>(drawn), static_cast<long long>(drawnOff),
+      static_cast<long long>(discarded));
+    Expect(drawn > 0 && drawnOff <= drawn / 100 && discarded <= gpu->GetNumberOfTuples() / 50 &&
+        std::string(mapper->GetFallbackReason()).empty(),
+      "a clipping plane: the integral over the kept half (less VTK's grazing discards)");
+    mapper->SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));
+    mapper->SetTolerance(0.001);
+  }
+
   // Fallbacks: one warning, the stock image, and back.
   messages->Clear();
   mapper->SetBlendModeToMaximumIntensity();
@@ -134,6 +203,14 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
       std::string(mapper->GetFallbackReason()).find("blend mode") != std::string::npos,
     "maximum intensity: one warning, the stock ray caster draws");
   mapper->SetBlendModeToComposite();
+  mapper->CroppingOn();
+  mapper->SetCroppingRegionPlanes(0.0, 20.0, 0.0, 31.0, 0.0, 31.0);
+  messages->Clear();
+  scene.Colour();
+  Expect(messages->GetWarning() &&
+      std::string(mapper->GetFallbackReason()).find("cropping") != std::string::npos,
+    "cropping: warning, stock ray caster");
+  mapper->CroppingOff();
   property->ShadeOn();
   messages->Clear();
   scene.Colour();
