@@ -95,23 +95,13 @@ vtkAdaptiveVolumeIntegrator::~vtkAdaptiveVolumeIntegrator()
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeIntegrator::GetIntegrationMethodAsString()
 {
-  switch (this->IntegrationMethod)
-  {
-    case RIEMANN:
-      return "Riemann";
-    case COUPLED:
-      return "Coupled";
-    case DECOUPLED:
-      return "Decoupled";
-    default:
-      return "Reference";
-  }
+  return avr::MethodName(static_cast<avr::Method>(this->IntegrationMethod));
 }
 
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeIntegrator::GetErrorControlAsString()
 {
-  return this->ErrorControl == BUDGET ? "Budget" : "Paper";
+  return avr::ErrorControlName(static_cast<avr::ErrorControl>(this->ErrorControl));
 }
 
 //------------------------------------------------------------------------------
@@ -347,8 +337,8 @@ void vtkAdaptiveVolumeIntegrator::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
   os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
-  os << indent << "RiemannPlacement: " << (this->RiemannPlacement == MIDPOINT ? "Midpoint" : "Stock")
-     << "\n";
+  os << indent << "RiemannPlacement: "
+     << avr::PlacementName(static_cast<avr::RiemannPlacement>(this->RiemannPlacement)) << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
   os << indent << "MinStep: " << this->MinStep << " voxels\n";

@@ -119,21 +119,13 @@ int vtkAdaptiveVolumeMapper::GetMaxBreakpoints()
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeMapper::GetIntegrationMethodAsString()
 {
-  switch (this->IntegrationMethod)
-  {
-    case RIEMANN:
-      return "Riemann";
-    case COUPLED:
-      return "Coupled";
-    default:
-      return "Decoupled";
-  }
+  return avr::MethodName(static_cast<avr::Method>(this->IntegrationMethod));
 }
 
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeMapper::GetErrorControlAsString()
 {
-  return this->ErrorControl == BUDGET ? "Budget" : "Paper";
+  return avr::ErrorControlName(static_cast<avr::ErrorControl>(this->ErrorControl));
 }
 
 //------------------------------------------------------------------------------
@@ -451,8 +443,8 @@ void vtkAdaptiveVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
   os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
-  os << indent << "RiemannPlacement: " << (this->RiemannPlacement == MIDPOINT ? "Midpoint" : "Stock")
-     << "\n";
+  os << indent << "RiemannPlacement: "
+     << avr::PlacementName(static_cast<avr::RiemannPlacement>(this->RiemannPlacement)) << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
   os << indent << "MinStep: " << this->MinStep << " voxels\n";

@@ -380,6 +380,35 @@ void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
 } // namespace
 
 //------------------------------------------------------------------------------
+const char* MethodName(Method method)
+{
+  switch (method)
+  {
+    case Method::Riemann:
+      return "Riemann";
+    case Method::Coupled:
+      return "Coupled";
+    case Method::Decoupled:
+      return "Decoupled";
+    case Method::Reference:
+    default:
+      return "Reference";
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* ErrorControlName(ErrorControl control)
+{
+  return control == ErrorControl::Budget ? "Budget" : "Paper";
+}
+
+//------------------------------------------------------------------------------
+const char* PlacementName(RiemannPlacement placement)
+{
+  return placement == RiemannPlacement::Midpoint ? "Midpoint" : "Stock";
+}
+
+//------------------------------------------------------------------------------
 std::string Validate(const Settings& s)
 {
   std::ostringstream why;

@@ -49,6 +49,11 @@ struct Settings
   int MaxStepsPerRay = 1000000;
 };
 
+/// The names the VTK classes print and return for the enumerations.
+const char* MethodName(Method method);
+const char* ErrorControlName(ErrorControl control);
+const char* PlacementName(RiemannPlacement placement);
+
 /// Empty when the settings are usable, else what is wrong with them.
 std::string Validate(const Settings& settings);
 
