@@ -76,7 +76,7 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   double TauMax = 0.0;
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
-  std::string ShaderDeclarations;          // what is installed there
+  std::string ShaderDefines;               // the switches of what is installed there
   bool Active = false;                     // this frame renders with our GLSL
   bool UniformsSet = false;                // the bound program got our uniforms this pass
   int Frame = 0;                           // counts GPURender calls: see avr_frame
@@ -251,30 +251,28 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   vtkInternals& in = *this->Internals;
   const bool adaptive = this->IntegrationMethod != RIEMANN;
   const bool nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  std::ostringstream code;
-  code << "\n#define AVR_BREAKPOINT_SLOTS " << BreakpointSlots << "\n"
-       << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
-       << "#define AVR_NEAREST " << (nearest ? 1 : 0) << "\n"
-       << "#define AVR_EXACT_TRILINEAR " << (this->ExactInterpolation ? 1 : 0) << "\n"
-       << "#define AVR_OUTPUT_EVALUATIONS " << (this->EvaluationOutput ? 1 : 0) << "\n";
+  // The switches that choose the GLSL: the code is composed only when they change.
+  std::ostringstream defines;
+  defines << "\n#define AVR_BREAKPOINT_SLOTS " << BreakpointSlots << "\n"
+          << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
+          << "#define AVR_NEAREST " << (nearest ? 1 : 0) << "\n"
+          << "#define AVR_EXACT_TRILINEAR " << (this->ExactInterpolation ? 1 : 0) << "\n"
+          << "#define AVR_OUTPUT_EVALUATIONS " << (this->EvaluationOutput ? 1 : 0) << "\n";
   if (adaptive)
   {
-    code << "#define AVR_PAPER " << (this->ErrorControl == PAPER ? 1 : 0) << "\n"
-         << "#define AVR_COUPLED " << (this->IntegrationMethod == COUPLED ? 1 : 0) << "\n";
+    defines << "#define AVR_PAPER " << (this->ErrorControl == PAPER ? 1 : 0) << "\n"
+            << "#define AVR_COUPLED " << (this->IntegrationMethod == COUPLED ? 1 : 0) << "\n";
   }
   else
   {
-    code << "#define AVR_RIEMANN_STOCK " << (this->RiemannPlacement == STOCK ? 1 : 0) << "\n";
+    defines << "#define AVR_RIEMANN_STOCK " << (this->RiemannPlacement == STOCK ? 1 : 0) << "\n";
   }
-  code << avrConstantsFS << "\n"
-       << avrModelFS << "\n"
-       << (adaptive ? avrAdaptiveFS : avrRiemannFS) << "\n"
-       << avrRayCastFS << "\n";
-  const std::string declarations = code.str();
-  if (in.ShaderVolume == vol && in.ShaderDeclarations == declarations)
+  if (in.ShaderVolume == vol && in.ShaderDefines == defines.str())
   {
     return; // unchanged: no rebuild
   }
+  const std::string declarations = defines.str() + avrConstantsFS + "\n" + avrModelFS + "\n" +
+    (adaptive ? avrAdaptiveFS : avrRiemannFS) + "\n" + avrRayCastFS + "\n";
   if (in.ShaderVolume && in.ShaderVolume != vol)
   {
     this->RemoveShader(in.ShaderVolume);
@@ -286,7 +284,7 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
     DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
   shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
   in.ShaderVolume = vol;
-  in.ShaderDeclarations = declarations;
+  in.ShaderDefines = defines.str();
 }
 
 //------------------------------------------------------------------------------
@@ -298,7 +296,7 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
     vol->GetShaderProperty()->ClearFragmentShaderReplacement(DeclarationTag, true);
     vol->GetShaderProperty()->ClearFragmentShaderReplacement(ImplementationTag, true);
     in.ShaderVolume = nullptr;
-    in.ShaderDeclarations.clear();
+    in.ShaderDefines.clear();
   }
 }
 
