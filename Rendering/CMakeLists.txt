@@ -10,7 +10,8 @@ set(classes
 set(private_sources
   vtkAdaptiveVolumeModel.cxx)
 set(private_headers
-  vtkAdaptiveVolumeModel.h)
+  vtkAdaptiveVolumeModel.h
+  vtkAdaptiveVolumeSettings.h)
 
 # The mapper's GLSL, and the constants it shares with the core, as C strings.
 set(shader_files

@@ -2,6 +2,7 @@
 
 #include "avrIntegrator.h"
 #include "vtkAdaptiveVolumeModel.h"
+#include "vtkAdaptiveVolumeSettings.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -42,20 +43,11 @@ namespace
 // Rows integrated between progress reports and abort checks.
 constexpr int ProgressChunks = 20;
 
-// The settings in world lengths: voxel units times the smallest spacing.
+// The settings in world lengths, the reference's tolerance too.
 avr::Settings MakeSettings(vtkAdaptiveVolumeIntegrator* self, double voxel)
 {
-  avr::Settings s;
-  s.IntegrationMethod = static_cast<avr::Method>(self->GetIntegrationMethod());
-  s.Control = static_cast<avr::ErrorControl>(self->GetErrorControl());
-  s.Placement = static_cast<avr::RiemannPlacement>(self->GetRiemannPlacement());
-  s.Tolerance = self->GetTolerance();
-  s.InitialStep = self->GetInitialStep() * voxel;
-  s.MinStep = self->GetMinStep() * voxel;
-  s.MaxStep = self->GetMaxStep() * voxel;
-  s.RiemannStep = self->GetRiemannStep() * voxel;
+  avr::Settings s = avrvtk::ReadSettings(self, voxel);
   s.ReferenceTolerance = self->GetReferenceTolerance();
-  s.MaxStepsPerRay = self->GetMaxStepsPerRay();
   return s;
 }
 } // namespace
@@ -69,17 +61,8 @@ struct vtkAdaptiveVolumeIntegrator::vtkInternals
 vtkAdaptiveVolumeIntegrator::vtkAdaptiveVolumeIntegrator()
   : Internals(new vtkInternals)
 {
-  const avr::Settings defaults;
-  this->IntegrationMethod = static_cast<int>(defaults.IntegrationMethod);
-  this->ErrorControl = static_cast<int>(defaults.Control);
-  this->RiemannPlacement = static_cast<int>(defaults.Placement);
-  this->Tolerance = defaults.Tolerance;
-  this->InitialStep = defaults.InitialStep;
-  this->MinStep = defaults.MinStep;
-  this->MaxStep = defaults.MaxStep;
-  this->RiemannStep = defaults.RiemannStep;
-  this->ReferenceTolerance = defaults.ReferenceTolerance;
-  this->MaxStepsPerRay = defaults.MaxStepsPerRay;
+  avrvtk::SetDefaults(this);
+  this->ReferenceTolerance = avr::Settings().ReferenceTolerance;
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
@@ -335,17 +318,8 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
 void vtkAdaptiveVolumeIntegrator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
-  os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
-  os << indent << "RiemannPlacement: "
-     << avr::PlacementName(static_cast<avr::RiemannPlacement>(this->RiemannPlacement)) << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
-  os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
-  os << indent << "MinStep: " << this->MinStep << " voxels\n";
-  os << indent << "MaxStep: " << this->MaxStep << " voxels\n";
-  os << indent << "RiemannStep: " << this->RiemannStep << " voxels\n";
+  avrvtk::PrintSettings(this, os, indent);
   os << indent << "ReferenceTolerance: " << this->ReferenceTolerance << "\n";
-  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
   os << indent << "OutputSize: " << this->OutputSize[0] << " x " << this->OutputSize[1] << "\n";
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "Camera: " << this->Camera << "\n";

@@ -202,16 +202,17 @@ protected:
     vtkInformationVector* outputVector) override;
 
   // The defaults are the numerical core's (avr::Settings), set by the constructor.
-  int IntegrationMethod;
-  int ErrorControl;
-  int RiemannPlacement;
-  double Tolerance;
-  double InitialStep;
-  double MinStep;
-  double MaxStep;
-  double RiemannStep;
-  double ReferenceTolerance;
-  int MaxStepsPerRay;
+  // The settings: the constructor gives them the core's defaults.
+  int IntegrationMethod = 0;
+  int ErrorControl = 0;
+  int RiemannPlacement = 0;
+  double Tolerance = 0;
+  double InitialStep = 0;
+  double MinStep = 0;
+  double MaxStep = 0;
+  double RiemannStep = 0;
+  double ReferenceTolerance = 0;
+  int MaxStepsPerRay = 0;
   int OutputSize[2] = { 256, 256 };
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;

@@ -3,6 +3,7 @@
 #include "avrConstants.h"
 #include "avrIntegrator.h"
 #include "vtkAdaptiveVolumeModel.h"
+#include "vtkAdaptiveVolumeSettings.h"
 
 // The GLSL, encoded at build time from Rendering/Shaders and avrConstants.h.
 #include "avrAdaptiveFS.h"
@@ -86,16 +87,7 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
 vtkAdaptiveVolumeMapper::vtkAdaptiveVolumeMapper()
   : Internals(new vtkInternals)
 {
-  const avr::Settings defaults;
-  this->IntegrationMethod = static_cast<int>(defaults.IntegrationMethod);
-  this->ErrorControl = static_cast<int>(defaults.Control);
-  this->RiemannPlacement = static_cast<int>(defaults.Placement);
-  this->Tolerance = defaults.Tolerance;
-  this->InitialStep = defaults.InitialStep;
-  this->MinStep = defaults.MinStep;
-  this->MaxStep = defaults.MaxStep;
-  this->RiemannStep = defaults.RiemannStep;
-  this->MaxStepsPerRay = defaults.MaxStepsPerRay;
+  avrvtk::SetDefaults(this);
   // The mapper's sample distance only sets the opacity table's correction, which tau undoes:
   // it must not follow the interaction or the spacing on its own.
   this->AutoAdjustSampleDistances = 0;
@@ -351,14 +343,7 @@ void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  avr::Settings settings;
-  settings.Tolerance = this->Tolerance;
-  settings.InitialStep = this->InitialStep;
-  settings.MinStep = this->MinStep;
-  settings.MaxStep = this->MaxStep;
-  settings.RiemannStep = this->RiemannStep;
-  settings.MaxStepsPerRay = this->MaxStepsPerRay;
-  const std::string invalid = avr::Validate(settings);
+  const std::string invalid = avr::Validate(avrvtk::ReadSettings(this, 1.0));
   if (!invalid.empty())
   {
     vtkErrorMacro(<< "Invalid settings: " << invalid);
@@ -439,16 +424,7 @@ void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkAdaptiveVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "IntegrationMethod: " << this->GetIntegrationMethodAsString() << "\n";
-  os << indent << "ErrorControl: " << this->GetErrorControlAsString() << "\n";
-  os << indent << "RiemannPlacement: "
-     << avr::PlacementName(static_cast<avr::RiemannPlacement>(this->RiemannPlacement)) << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
-  os << indent << "InitialStep: " << this->InitialStep << " voxels\n";
-  os << indent << "MinStep: " << this->MinStep << " voxels\n";
-  os << indent << "MaxStep: " << this->MaxStep << " voxels\n";
-  os << indent << "RiemannStep: " << this->RiemannStep << " voxels\n";
-  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
+  avrvtk::PrintSettings(this, os, indent);
   os << indent << "ExactInterpolation: " << (this->ExactInterpolation ? "On" : "Off") << "\n";
   os << indent << "EvaluationOutput: " << (this->EvaluationOutput ? "On" : "Off") << "\n";
   os << indent << "FallbackReason: "

@@ -169,15 +169,16 @@ protected:
 
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
-  int IntegrationMethod;
-  int ErrorControl;
-  int RiemannPlacement;
-  double Tolerance;
-  double InitialStep;
-  double MinStep;
-  double MaxStep;
-  double RiemannStep;
-  int MaxStepsPerRay;
+  // The settings: the constructor gives them the core's defaults.
+  int IntegrationMethod = 0;
+  int ErrorControl = 0;
+  int RiemannPlacement = 0;
+  double Tolerance = 0;
+  double InitialStep = 0;
+  double MinStep = 0;
+  double MaxStep = 0;
+  double RiemannStep = 0;
+  int MaxStepsPerRay = 0;
   bool ExactInterpolation = true;
   bool EvaluationOutput = false;
   std::string FallbackReason;
