@@ -21,22 +21,6 @@ constexpr double SpikeTableFloorBound = 0.02;
 // interpolation of alpha there is not the model's.
 constexpr double BandTableFloorBound = 0.02;
 
-// The largest channel difference of two float images over all pixels.
-double MaxDifference(vtkImageData* a, vtkImageData* b)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  vtkDataArray* y = b->GetPointData()->GetArray("RGBA");
-  double worst = 0.0;
-  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      worst = std::max(worst, std::abs(x->GetComponent(p, c) - y->GetComponent(p, c)));
-    }
-  }
-  return worst;
-}
-
 // The floor of the GPU path in this view: the largest difference of GPU and CPU integrating the
 // same midpoint sum (h = 0.05, termination too late to matter). Leaves the mapper coupled.
 double TableFloor(avrtest::Scene& scene)
@@ -55,7 +39,7 @@ double TableFloor(avrtest::Scene& scene)
   scene.Mapper->SetIntegrationMethodToRiemann();
   scene.Mapper->SetRiemannStep(Step);
   scene.Mapper->SetTolerance(LateTermination);
-  const double floor = MaxDifference(scene.Colour(), cpu->GetOutput());
+  const double floor = avrtest::MaxDifference(scene.Colour(), cpu->GetOutput());
   scene.Mapper->SetIntegrationMethodToCoupled();
   return floor;
 }

@@ -1,6 +1,6 @@
 // RIEMANN with the stock placement and the texture unit's filtering is the stock mapper: the
 // same view of Marschner-Lobb 64^3 rendered by vtkOpenGLGPUVolumeRayCastMapper at the same
-// step differs by no more than MaxDifference in any channel of any pixel, MeanDifference on
+// step differs by no more than AllowedMax in any channel of any pixel, AllowedMean on
 // average. With an early termination at Tolerance / 4 = 1 / 255 both stop where VTK's
 // threshold stops the stock ray.
 #include "avrMapperTestScene.h"
@@ -13,8 +13,8 @@ namespace
 // voxel), so its linear interpolation differs where the opacity bends: measured here at most
 // 0.0052 (one silhouette pixel) and 1.3e-4 on average (the spike), 1.3 and 0.03 levels of an
 // 8-bit window.
-constexpr double MaxDifference = 0.006;
-constexpr double MeanDifference = 2e-4;
+constexpr double AllowedMax = 0.006;
+constexpr double AllowedMean = 2e-4;
 const double Steps[2] = { 0.5, 0.25 };
 } // namespace
 
@@ -62,7 +62,7 @@ int TestAdaptiveVolumeMapperStock(int, char*[])
         }
       }
       const double mean = sum / (4.0 * a->GetNumberOfTuples());
-      const bool ok = worst <= MaxDifference && mean <= MeanDifference && sum > 0.0;
+      const bool ok = worst <= AllowedMax && mean <= AllowedMean && sum > 0.0;
       std::printf("%-20s h = %-4g  max |ours - stock| %.5f, mean %.2e  %s\n", preset, h, worst,
         mean, ok ? "ok" : "FAILED");
       failures += ok ? 0 : 1;

@@ -23,6 +23,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -31,9 +32,12 @@ namespace avrtest
 // Debian's mricron-data: the Colin27 T1 head, 181 x 217 x 181, 8-bit, 1 mm.
 constexpr const char* HeadFile = "/usr/share/mricron/templates/ch2.nii.gz";
 
-// What float readback and VTK's tables add to any GPU image, beyond the integrator's own
-// error: GPU and CPU integrating the same midpoint sum (h = 0.1 voxels) on the head differ by
-// at most 0.0013 in any channel, 8e-5 on average (TestAdaptiveVolumeMapperAgreement prints it).
+// What float arithmetic and VTK's tables add to a GPU image on top of the integrator's own
+// error, as an allowance beside epsilon: GPU and CPU integrating the same midpoint sum
+// (h = 0.1 voxels) differ by at most 0.0018 on Marschner-Lobb and 0.0015 on the head, by less
+// than 1e-4 on average, and by more than 0.001 on 8% and 1% of pixels
+// (TestAdaptiveVolumeMapperAgreement prints it); with this allowance the adaptive images keep
+// epsilon on 100% of pixels there.
 constexpr double FloatAndTableFloor = 1e-3;
 
 inline vtkSmartPointer<vtkImageData> MarschnerLobb(int size)
@@ -151,6 +155,22 @@ struct Scene
     return copy;
   }
 };
+
+// The largest channel difference of two images' "RGBA" arrays over all pixels.
+inline double MaxDifference(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a->GetPointData()->GetArray("RGBA");
+  vtkDataArray* y = b->GetPointData()->GetArray("RGBA");
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      worst = std::max(worst, std::abs(x->GetComponent(p, c) - y->GetComponent(p, c)));
+    }
+  }
+  return worst;
+}
 
 // Compares at tolerance + FloatAndTableFloor, prints the per-channel percentages within and
 // the largest error, and returns the worst channel's fraction within.
