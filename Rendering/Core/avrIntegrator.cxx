@@ -3,8 +3,11 @@
 // The adaptive integrator follows the slides' iterative scheme (halve h on failure, double it
 // after two successes in a row, h in [h_min, h_max]; the inner integral of tau first, then the
 // outer integral of C tau T over the inner step). The error controls differ only in Control.
-// The GLSL integrator of the GPU mapper is to be this algorithm with these function names
-// (simpson, evaluateNodes, halveNodes, guardRefuses, firstCrossing, outerIntegral, ...).
+// The GPU mapper's GLSL is this algorithm, function by function and in the same order:
+// Rendering/Shaders/avrRiemann.glsl and avrAdaptive.glsl. A fix here is owed there. Where the
+// C++ loops over nodes, pairs or quarters, the GLSL writes the calls out (llvmpipe counts
+// every loop iteration against a limit), and it keeps two float-only differences: its own
+// round-off constant, and a block lookup of at most two blocks per axis.
 #include "avrIntegrator.h"
 
 #include "avrConstants.h"
