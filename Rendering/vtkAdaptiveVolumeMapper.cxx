@@ -81,6 +81,10 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   bool Active = false;                     // this frame renders with our GLSL
   bool UniformsSet = false;                // the bound program got our uniforms this pass
   int Frame = 0;                           // counts GPURender calls: see avr_frame
+  vtkSmartPointer<vtkImageData> Slab; // a single-slice input made two points thick
+  vtkImageData* SlabSource = nullptr;  // identity of the input it copies (not owned)
+  vtkTimeStamp SlabTime;
+  vtkImageData* Integrated = nullptr; // what this frame integrates: the input or its slab
 };
 
 //------------------------------------------------------------------------------
@@ -172,7 +176,7 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   vtkInternals& in = *this->Internals;
   vtkVolumeProperty* property = vol->GetProperty();
   const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  if (!in.Model.UpdateField(vtkImageData::SafeDownCast(this->GetInput()), nearest, this) ||
+  if (!in.Model.UpdateField(in.Integrated, nearest, this) ||
     !in.Model.UpdateTransfer(property, this))
   {
     return false;
@@ -227,7 +231,7 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   }
   in.VoxelSize = field.GetVoxelSize();
   // 8-bit textures are normalised by GL as k / 255 (unsigned) and k / 127 (signed).
-  const int type = vtkImageData::SafeDownCast(this->GetInput())->GetScalarType();
+  const int type = in.Integrated->GetScalarType();
   const double texelUnit = type == VTK_UNSIGNED_CHAR ? 255.0 : type == VTK_SIGNED_CHAR ? 127.0 : 0.0;
   in.TexelMap[0] = static_cast<float>(texelUnit / span);
   in.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
@@ -323,19 +327,82 @@ void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
     return;
   }
-  if (vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput()))
+  // VTK's ray caster draws no box for an axis with one point: such an input is drawn as the
+  // slab one spacing thick that the model makes of it, through a copy with two equal points
+  // half a spacing either side. The superclass renders what TransformedInputs holds.
+  vtkDataSet* original = this->TransformedInputs[0];
+  vtkImageData* slab = this->SlabOf(vtkImageData::SafeDownCast(this->GetInput()));
+  if (slab)
   {
-    int dims[3];
-    image->GetDimensions(dims);
-    if (dims[0] == 1 || dims[1] == 1 || dims[2] == 1)
+    this->TransformedInputs[0] = slab;
+  }
+  // The model reads the user's input (its modified time is the data's, unlike the copy the
+  // superclass makes on every frame), or the slab.
+  in.Integrated = slab ? slab : vtkImageData::SafeDownCast(this->GetInput());
+  this->RenderInput(ren, vol);
+  this->TransformedInputs[0] = original;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkAdaptiveVolumeMapper::SlabOf(vtkImageData* image)
+{
+  vtkInternals& in = *this->Internals;
+  int dims[3];
+  if (!image || (image->GetDimensions(dims), dims[0] > 1 && dims[1] > 1 && dims[2] > 1))
+  {
+    return nullptr;
+  }
+  if (in.Slab && in.SlabTime > image->GetMTime() && in.SlabSource == image)
+  {
+    return in.Slab;
+  }
+  vtkDataArray* from = image->GetPointData()->GetScalars();
+  if (!from)
+  {
+    return nullptr; // the fallback check reports it
+  }
+  int slabDims[3];
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  int extent[6];
+  image->GetExtent(extent);
+  for (int k = 0; k < 3; ++k)
+  {
+    origin[k] += extent[2 * k] * spacing[k] - (dims[k] == 1 ? 0.5 * spacing[k] : 0.0);
+    slabDims[k] = std::max(dims[k], 2);
+  }
+  in.Slab = vtkSmartPointer<vtkImageData>::New();
+  in.Slab->SetDimensions(slabDims);
+  in.Slab->SetOrigin(origin);
+  in.Slab->SetSpacing(spacing);
+  vtkSmartPointer<vtkDataArray> to = vtkSmartPointer<vtkDataArray>::Take(from->NewInstance());
+  to->SetName(from->GetName());
+  to->SetNumberOfComponents(from->GetNumberOfComponents());
+  to->SetNumberOfTuples(static_cast<vtkIdType>(slabDims[0]) * slabDims[1] * slabDims[2]);
+  for (int z = 0; z < slabDims[2]; ++z)
+  {
+    for (int y = 0; y < slabDims[1]; ++y)
     {
-      vtkErrorMacro(<< "The input is " << dims[0] << " x " << dims[1] << " x " << dims[2]
-                    << " points: VTK's GPU ray caster draws no box for an axis with one point. "
-                       "Give it two (e.g. vtkImageResample) or use vtkAdaptiveVolumeIntegrator, "
-                       "which renders such an axis as a slab one spacing thick.");
-      return;
+      for (int x = 0; x < slabDims[0]; ++x)
+      {
+        const int i = std::min(x, dims[0] - 1), j = std::min(y, dims[1] - 1),
+                  k = std::min(z, dims[2] - 1);
+        to->SetTuple((static_cast<vtkIdType>(z) * slabDims[1] + y) * slabDims[0] + x,
+          (static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, from);
+      }
     }
   }
+  in.Slab->GetPointData()->SetScalars(to);
+  in.SlabSource = image;
+  in.SlabTime.Modified();
+  return in.Slab;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
   const std::string reason = this->FindFallbackReason(ren, vol);
   if (!reason.empty())
   {

@@ -33,8 +33,8 @@
  * segment VTK's ray set-up leaves between them (and between the volume's box, the near plane
  * and opaque geometry).
  *
- * A volume with one point along an axis is an error here (VTK's ray caster draws no box for
- * it); vtkAdaptiveVolumeIntegrator renders it as a slab one spacing thick.
+ * A volume with one point along an axis is drawn, as on the CPU path, as a slab one spacing
+ * thick (VTK's ray caster would draw no box for it).
  *
  * With EvaluationOutput on, each pixel holds (evaluations, steps, truncated, 0) of its ray
  * instead of colour, truncated being -1 where the ray stopped before its end without reaching
@@ -189,6 +189,10 @@ private:
 
   // What this integrator cannot render; empty if it can.
   std::string FindFallbackReason(vtkRenderer* ren, vtkVolume* vol);
+  // GPURender for the input the superclass holds (a single slice made a slab).
+  void RenderInput(vtkRenderer* ren, vtkVolume* vol);
+  // A single-slice image as two points one spacing apart (cached), or nullptr for others.
+  vtkImageData* SlabOf(vtkImageData* image);
   // The superclass's own rendering, warning once per reason.
   void RenderStock(vtkRenderer* ren, vtkVolume* vol, const std::string& reason);
   // The GLSL for the current settings, into the volume's shader property.

@@ -1,11 +1,11 @@
 // Hard cases on the GPU path, each against the CPU reference of the same view (Marschner-Lobb
 // 64^3, 64 x 64, coupled): the spike transfer function, an alpha = 1 band, NaN scalars, a tiny
 // epsilon (it finishes: MaxStepsPerRay bounds every ray, and bounded rays are reported), and
-// a single-slice volume (a clear error, nothing drawn).
+// a single-slice volume (a slab one spacing thick, as on the CPU path).
 #include "avrMapperTestScene.h"
 
 #include "vtkFloatArray.h"
-#include "vtkTestErrorObserver.h"
+#include "vtkExtractVOI.h"
 
 #include <cmath>
 #include <limits>
@@ -131,22 +131,17 @@ int TestAdaptiveVolumeMapperHardCases(int, char*[])
     failures += Agrees(scene, reference, "NaN block", 0.005) ? 0 : 1;
   }
 
-  // A single slice: an error, and nothing drawn.
+  // A single slice (z = 20 of the smooth volume): the slab one spacing thick on both paths.
   {
-    vtkNew<vtkImageData> slice;
-    slice->SetDimensions(64, 64, 1);
-    slice->AllocateScalars(VTK_FLOAT, 1);
-    slice->GetPointData()->GetScalars()->Fill(0.5);
+    vtkNew<vtkExtractVOI> slice;
+    slice->SetInputData(data);
+    slice->SetVOI(0, 63, 0, 63, 20, 20);
+    slice->Update();
     vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property("MarschnerLobbSmooth", data);
-    avrtest::Scene scene(slice, property, 64, 64);
-    vtkNew<vtkTest::ErrorObserver> errors;
-    scene.Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+    avrtest::Scene scene(slice->GetOutput(), property, 64, 64);
     scene.View(0.0, 30.0, false);
-    scene.Window->Render();
-    const bool ok = errors->GetError() &&
-      errors->GetErrorMessage().find("one point") != std::string::npos;
-    std::printf("  single slice: %s\n", ok ? "error reported" : "FAILED: no error");
-    failures += ok ? 0 : 1;
+    vtkSmartPointer<vtkImageData> reference = scene.Reference();
+    failures += Agrees(scene, reference, "single slice", 0.005) ? 0 : 1;
   }
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
