@@ -35,17 +35,6 @@
 
 vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
-static_assert(static_cast<int>(avr::Method::Riemann) == vtkAdaptiveVolumeMapper::RIEMANN &&
-    static_cast<int>(avr::Method::Coupled) == vtkAdaptiveVolumeMapper::COUPLED &&
-    static_cast<int>(avr::Method::Decoupled) == vtkAdaptiveVolumeMapper::DECOUPLED,
-  "integration methods");
-static_assert(static_cast<int>(avr::ErrorControl::Budget) == vtkAdaptiveVolumeMapper::BUDGET &&
-    static_cast<int>(avr::ErrorControl::Paper) == vtkAdaptiveVolumeMapper::PAPER,
-  "error controls");
-static_assert(static_cast<int>(avr::RiemannPlacement::Midpoint) == vtkAdaptiveVolumeMapper::MIDPOINT &&
-    static_cast<int>(avr::RiemannPlacement::Stock) == vtkAdaptiveVolumeMapper::STOCK,
-  "Riemann placements");
-
 namespace
 {
 // The shader's breakpoint array (its binary search is written out for 64), one slot kept as

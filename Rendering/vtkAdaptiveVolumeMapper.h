@@ -48,6 +48,7 @@
 #define vtkAdaptiveVolumeMapper_h
 
 #include "AdaptiveVolumeRenderingModule.h" // For export macro
+#include "vtkAdaptiveVolumeIntegrator.h"   // For the constants
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
 #include <string> // For FallbackReason
@@ -65,19 +66,19 @@ public:
   /// vtkAdaptiveVolumeIntegrator's constants (REFERENCE is CPU only).
   enum IntegrationMethods
   {
-    RIEMANN = 0,
-    COUPLED = 1,
-    DECOUPLED = 2
+    RIEMANN = vtkAdaptiveVolumeIntegrator::RIEMANN,
+    COUPLED = vtkAdaptiveVolumeIntegrator::COUPLED,
+    DECOUPLED = vtkAdaptiveVolumeIntegrator::DECOUPLED
   };
   enum ErrorControls
   {
-    BUDGET = 0,
-    PAPER = 1
+    BUDGET = vtkAdaptiveVolumeIntegrator::BUDGET,
+    PAPER = vtkAdaptiveVolumeIntegrator::PAPER
   };
   enum RiemannPlacements
   {
-    MIDPOINT = 0,
-    STOCK = 1
+    MIDPOINT = vtkAdaptiveVolumeIntegrator::MIDPOINT,
+    STOCK = vtkAdaptiveVolumeIntegrator::STOCK
   };
 
   ///@{
