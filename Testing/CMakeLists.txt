@@ -1,3 +1,4 @@
+add_subdirectory(Benchmarks)
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Install)

@@ -1,0 +1,653 @@
+"""Speed against error: the benchmark that reproduces the paper's tables for this project's paths
+and for the peers a user would pick instead.
+
+For each scene (dataset, transfer-function preset, view, image size) it renders the reference
+(the CPU path's certified integrator) and then, on the CPU path (vtkAdaptiveVolumeIntegrator)
+and the GL path (vtkAdaptiveVolumeMapper, read back as float):
+
+- Riemann h in RIEMANN_STEPS;
+- Coupled and Decoupled, epsilon in TOLERANCES, under both step tunings of TUNINGS and both error
+  controls (paper: the method as published; budget: ours);
+
+and the peers at the same h: vtkOpenGLGPUVolumeRayCastMapper (GL) and
+vtkFixedPointVolumeRayCastMapper (CPU). Every image is compared with the reference: per channel
+the percentage of covered rays whose error exceeds each epsilon, max and mean error, and the
+integrand evaluations per ray where the method reports them. Times are medians of several
+renders after a warm-up, and ratios to Riemann h = 0.1 on the same path, measured in the same
+run. Then a convergence study (error against evaluations per ray) and the growth of the cost
+with the volume size, the image size and epsilon. avr_benchmark_report.py writes the results.
+
+    run-benchmark.sh [--quick] [--out DIR] [--readme README.md]
+"""
+import argparse
+import os
+import platform
+import statistics
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional, Tuple
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+from adaptivevolume import (
+    vtkAdaptiveVolumeFloatCapture,
+    vtkAdaptiveVolumeImageComparison,
+    vtkAdaptiveVolumeIntegrator,
+    vtkAdaptiveVolumeMapper,
+    vtkAdaptiveVolumePresets,
+    vtkMarschnerLobbSource,
+)
+
+import avr_benchmark_report as report
+
+# The paper's parameters (slides: "Results").
+RIEMANN_STEPS = (0.5, 0.4, 0.3, 0.2, 0.1)
+TOLERANCES = (0.01, 0.005, 0.001)
+# (h0, h_min, h_max) in voxels: the paper's CPU setting and its GPU tuning.
+TUNINGS = {"cpu": (0.5, 0.1, 2.0), "gpu": (0.5, 0.4, 4.0)}
+BASELINE_STEP = 0.1  # every time is also a ratio to Riemann at this step on the same path
+# The paper's tables judge every row at one epsilon; fixed-step rows here are judged at this one.
+TABLE_TOLERANCE = 0.005
+# A method "keeps" epsilon where at most this fraction of covered rays exceeds it in any channel.
+KEPT_FRACTION = 0.001
+
+HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
+HEAD_FINE = "/usr/share/mricron/templates/ch2better.nii.gz"
+
+# Renders timed after one untimed warm-up: more of them when a render is quick.
+QUICK_RENDER_S = 0.25
+FRAMES_WHEN_QUICK = 5
+FRAMES_WHEN_SLOW = 3
+
+
+# --- scenes ------------------------------------------------------------------------------------
+
+
+def marschner_lobb(size):
+    source = vtkMarschnerLobbSource()
+    source.SetSize(size)
+    source.Update()
+    return source.GetOutput()
+
+
+def nifti(path):
+    if not os.path.exists(path):
+        raise SystemExit("missing %s: install Debian's mricron-data (Module/setup.sh does)" % path)
+    reader = vtk.vtkNIFTIImageReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def ramp(size):
+    """A linear field s = x + y/2 + z/4 on size^3 points: trilinear interpolation is exact, so
+    with a linear transfer function the integrand is smooth along every ray."""
+    image = vtk.vtkImageData()
+    image.SetDimensions(size, size, size)
+    z, y, x = np.mgrid[0:size, 0:size, 0:size].astype(np.float64)
+    values = numpy_to_vtk((x + 0.5 * y + 0.25 * z).ravel(), deep=True)
+    values.SetName("ramp")
+    image.GetPointData().SetScalars(values)
+    return image
+
+
+@dataclass
+class Scene:
+    name: str
+    what: str
+    data: Callable[[], vtk.vtkImageData]
+    preset: str
+    view: Tuple[float, float, bool]  # azimuth, elevation (degrees) from the front, parallel
+    pixels: int
+    side: bool = False  # heads: seen from the left, the face in profile
+
+
+def default_scenes(quick):
+    if quick:
+        return [
+            Scene("MarschnerLobb24", "Marschner-Lobb 24^3, smooth", lambda: marschner_lobb(24),
+                  "MarschnerLobbSmooth", (30.0, 20.0, True), 24),
+            Scene("Spike24", "Marschner-Lobb 24^3, opacity spike", lambda: marschner_lobb(24),
+                  "MarschnerLobbSpike", (30.0, 20.0, True), 24),
+        ]
+    return [
+        Scene("MarschnerLobb128", "Marschner-Lobb 128^3, smooth ramp",
+              lambda: marschner_lobb(128), "MarschnerLobbSmooth", (30.0, 20.0, True), 64),
+        Scene("ch2", "MRI head ch2 (181x217x181, uint8, 1 mm)", lambda: nifti(HEAD),
+              "MRIHead", (0.0, 0.0, True), 48, side=True),
+        Scene("ch2better", "MRI head ch2better (301x370x316, uint8, 0.5 mm)",
+              lambda: nifti(HEAD_FINE), "MRIHead", (0.0, 0.0, True), 48, side=True),
+        Scene("Spike", "Marschner-Lobb 64^3, opacity spike of half-width 1%",
+              lambda: marschner_lobb(64), "MarschnerLobbSpike", (30.0, 20.0, True), 48),
+        Scene("OpaqueBand", "Marschner-Lobb 64^3, alpha = 1 band",
+              lambda: marschner_lobb(64), "OpaqueBand", (30.0, 20.0, True), 48),
+        Scene("MostlyEmpty", "Marschner-Lobb 64^3, opacity above 0.88 only",
+              lambda: marschner_lobb(64), "MostlyEmpty", (30.0, 20.0, True), 48),
+    ]
+
+
+def volume_property(preset, data):
+    low, high = data.GetPointData().GetScalars().GetRange()
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    if not vtkAdaptiveVolumePresets.Apply(preset, prop, low, high):
+        raise SystemExit("unknown preset %s" % preset)
+    return prop
+
+
+def set_view(renderer, scene):
+    camera = renderer.GetActiveCamera()
+    if scene.side:
+        camera.SetViewUp(0.0, 0.0, 1.0)
+        camera.SetPosition(-1.0, 0.0, 0.0)
+        camera.SetFocalPoint(0.0, 0.0, 0.0)
+    else:
+        camera.SetViewUp(0.0, 1.0, 0.0)
+        camera.SetPosition(0.0, 0.0, 1.0)
+        camera.SetFocalPoint(0.0, 0.0, 0.0)
+    azimuth, elevation, parallel = scene.view
+    camera.SetParallelProjection(parallel)
+    renderer.ResetCamera()
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCamera()
+    renderer.ResetCameraClippingRange()
+
+
+# --- configurations ----------------------------------------------------------------------------
+
+
+@dataclass
+class Config:
+    method: str  # Reference, Riemann, Coupled, Decoupled
+    step: Optional[float] = None  # Riemann h, voxels
+    tolerance: Optional[float] = None
+    control: Optional[str] = None  # paper, budget
+    tuning: Optional[str] = None  # a key of TUNINGS
+
+    @property
+    def label(self):
+        if self.method == "Reference":
+            return "Reference"
+        if self.method == "Riemann":
+            return "Riemann h=%g" % self.step
+        h0, hmin, hmax = TUNINGS[self.tuning]
+        return "%s eps=%g %s (%g, %g, %g)" % (self.method, self.tolerance, self.control, h0,
+                                             hmin, hmax)
+
+
+def fixed_step_configs(steps):
+    return [Config("Riemann", step=h) for h in steps]
+
+
+def adaptive_configs(tolerances, tunings):
+    """Ordered so that the GL mapper recompiles only when method or control change."""
+    return [Config(method, tolerance=eps, control=control, tuning=tuning)
+            for method in ("Coupled", "Decoupled")
+            for control in ("paper", "budget")
+            for tuning in tunings
+            for eps in tolerances]
+
+
+def configure(algorithm, config):
+    """Sets a config on the integrator or the mapper (the same methods on both)."""
+    if config.method == "Reference":
+        algorithm.SetIntegrationMethodToReference()
+        return
+    if config.method == "Riemann":
+        algorithm.SetIntegrationMethodToRiemann()
+        algorithm.SetRiemannStep(config.step)
+        return
+    getattr(algorithm, "SetIntegrationMethodTo" + config.method)()
+    getattr(algorithm, "SetErrorControlTo" + config.control.capitalize())()
+    configure_steps(algorithm, *TUNINGS[config.tuning])
+    algorithm.SetTolerance(config.tolerance)
+
+
+# --- measuring ---------------------------------------------------------------------------------
+
+
+def timed(render):
+    """Median seconds of several calls of render() after one untimed call, and their number."""
+    start = time.perf_counter()
+    render()
+    warm = time.perf_counter() - start
+    frames = FRAMES_WHEN_QUICK if warm < QUICK_RENDER_S else FRAMES_WHEN_SLOW
+    seconds = []
+    for _ in range(frames):
+        start = time.perf_counter()
+        render()
+        seconds.append(time.perf_counter() - start)
+    return statistics.median(seconds), frames
+
+
+def rgba_image(rgba, width, height, evaluations=None):
+    """An image of premultiplied RGBA (numpy, pixels x 4) as the comparison class reads it."""
+    image = vtk.vtkImageData()
+    image.SetDimensions(width, height, 1)
+    array = numpy_to_vtk(np.ascontiguousarray(rgba, dtype=np.float32), deep=True)
+    array.SetName("RGBA")
+    image.GetPointData().SetScalars(array)
+    if evaluations is not None:
+        counts = numpy_to_vtk(np.ascontiguousarray(evaluations, dtype=np.int32), deep=True)
+        counts.SetName("Evaluations")
+        image.GetPointData().AddArray(counts)
+    return image
+
+
+@dataclass
+class Run:
+    scene: str
+    path: str  # CPU, GL
+    renderer: str  # the class that drew it
+    config: Config
+    seconds: float
+    frames: int
+    rgba: np.ndarray  # pixels x 4, premultiplied
+    evaluations: Optional[float] = None  # mean per covered ray
+    truncated: int = 0
+    errors: Dict[str, object] = field(default_factory=dict)
+
+
+def compare(run, reference_image, width, height):
+    """Fills run.errors: per epsilon and channel the fraction of covered rays above it, and per
+    channel the max and mean error, against the reference."""
+    comparison = vtkAdaptiveVolumeImageComparison()
+    image = rgba_image(run.rgba, width, height)
+    above = {}
+    for eps in TOLERANCES:
+        if not comparison.Compare(image, reference_image, eps):
+            raise RuntimeError("comparison failed for %s" % run.config.label)
+        above[eps] = [comparison.GetFractionAbove(c) for c in range(4)]
+    run.errors = {
+        "covered": comparison.GetCoveredPixels(),
+        "above": above,
+        "max": [comparison.GetMaxError(c) for c in range(4)],
+        "mean": [comparison.GetMeanError(c) for c in range(4)],
+    }
+
+
+class Progress:
+    """A one-line progress bar on stderr (a line per step where stderr is not a terminal)."""
+
+    def __init__(self, total):
+        self.total, self.done, self.start = total, 0, time.perf_counter()
+        self.tty = sys.stderr.isatty()
+
+    def step(self, what):
+        self.done += 1
+        width = 30
+        filled = int(width * self.done / max(self.total, 1))
+        line = "[%s%s] %d/%d %5.0f s  %s" % ("#" * filled, "." * (width - filled), self.done,
+                                            self.total, time.perf_counter() - self.start, what)
+        if self.tty:
+            sys.stderr.write("\r" + line[:118].ljust(118))
+            if self.done == self.total:
+                sys.stderr.write("\n")
+        else:
+            sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+
+class Bench:
+    """One render window for the whole run (Xlib may abort on a second one), a renderer per
+    scene, and one volume per mapper so that the adaptive mapper's GLSL, installed on its
+    volume's shader property, reaches no other mapper."""
+
+    def __init__(self, steps, tolerances, tunings):
+        self.steps, self.tolerances, self.tunings = steps, tolerances, tunings
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetMultiSamples(0)
+        self.window.SetSize(16, 16)
+        self.window.Render()
+        self.renderer_string = report.renderer_string(self.window)
+
+    def runs_per_scene(self):
+        adaptive = len(adaptive_configs(self.tolerances, self.tunings))
+        fixed = len(self.steps)
+        return 1 + 2 * (fixed + adaptive) + 2 * fixed  # reference, our two paths, two peers
+
+    def scene(self, scene, progress):
+        data = scene.data()
+        prop = volume_property(scene.preset, data)
+        spacing = min(data.GetSpacing())
+        renderer = vtk.vtkRenderer()
+        renderer.SetBackground(0.0, 0.0, 0.0)
+        self.window.SetSize(scene.pixels, scene.pixels)
+        self.window.AddRenderer(renderer)
+        probe = vtk.vtkVolume()  # sets the view from the bounds, then leaves
+        probe.SetMapper(vtk.vtkOpenGLGPUVolumeRayCastMapper())
+        probe.GetMapper().SetInputData(data)
+        renderer.AddVolume(probe)
+        set_view(renderer, scene)
+        renderer.RemoveVolume(probe)
+        camera = renderer.GetActiveCamera()
+        width = height = scene.pixels
+
+        cpu = vtkAdaptiveVolumeIntegrator()
+        cpu.SetInputData(data)
+        cpu.SetVolumeProperty(prop)
+        cpu.SetCamera(camera)
+        cpu.SetOutputSize(width, height)
+
+        def integrate():
+            cpu.Modified()
+            cpu.Update()
+
+        def cpu_run(config):
+            configure(cpu, config)
+            seconds, frames = timed(integrate)
+            out = cpu.GetOutput().GetPointData()
+            rgba = vtk_to_numpy(out.GetArray("RGBA")).copy()
+            evaluations = vtk_to_numpy(out.GetArray("Evaluations")).copy()
+            run = Run(scene.name, "CPU", "vtkAdaptiveVolumeIntegrator", config, seconds, frames,
+                      rgba)
+            run.evaluations = float(evaluations[covered].mean()) if covered.any() else 0.0
+            run.truncated = int(cpu.GetLastTruncatedRays())
+            return run
+
+        # The reference first: the covered rays are those it reports evaluations for.
+        configure(cpu, Config("Reference"))
+        integrate()
+        covered = vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray("Evaluations")) > 0
+        reference = cpu_run(Config("Reference"))
+        reference_image = rgba_image(reference.rgba, width, height,
+                                     vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray(
+                                         "Evaluations")))
+        runs = [reference]
+        progress.step("%s: reference" % scene.name)
+
+        fixed = fixed_step_configs(self.steps)
+        adaptive = adaptive_configs(self.tolerances, self.tunings)
+        for config in fixed + adaptive:
+            runs.append(cpu_run(config))
+            progress.step("%s: CPU %s" % (scene.name, config.label))
+
+        capture = vtkAdaptiveVolumeFloatCapture()
+        capture.SetRenderer(renderer)
+
+        def add_volume(mapper):
+            volume = vtk.vtkVolume()
+            volume.SetMapper(mapper)
+            volume.SetProperty(prop)
+            renderer.AddVolume(volume)
+            return volume
+
+        # Our GL mapper, a program at a time: its colour images and times first, then its
+        # evaluation counts (EvaluationOutput recompiles, so it is switched once per program).
+        mapper = vtkAdaptiveVolumeMapper()
+        mapper.SetInputData(data)
+        volume = add_volume(mapper)
+        programs = [fixed] + [adaptive[k:k + len(self.tolerances) * len(self.tunings)]
+                              for k in range(0, len(adaptive),
+                                             len(self.tolerances) * len(self.tunings))]
+        for program in programs:
+            batch = []
+            for config in program:
+                configure(mapper, config)
+                seconds, frames = timed(self.window.Render)
+                rgba = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA")).copy()
+                batch.append(Run(scene.name, "GL", "vtkAdaptiveVolumeMapper", config, seconds,
+                                 frames, rgba))
+                progress.step("%s: GL %s" % (scene.name, config.label))
+            mapper.EvaluationOutputOn()
+            for run in batch:
+                configure(mapper, run.config)
+                counts = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA"))
+                run.evaluations = float(counts[covered, 0].mean()) if covered.any() else 0.0
+                run.truncated = int((counts[:, 2] < 0).sum())
+            mapper.EvaluationOutputOff()
+            runs += batch
+        renderer.RemoveVolume(volume)
+
+        # The peers at the same steps, in world units.
+        for name, path, make in (("vtkOpenGLGPUVolumeRayCastMapper", "GL",
+                                  vtk.vtkOpenGLGPUVolumeRayCastMapper),
+                                 ("vtkFixedPointVolumeRayCastMapper", "CPU",
+                                  vtk.vtkFixedPointVolumeRayCastMapper)):
+            peer = make()
+            peer.SetInputData(data)
+            peer.AutoAdjustSampleDistancesOff()
+            peer.LockSampleDistanceToInputSpacingOff()
+            if hasattr(peer, "SetImageSampleDistance"):
+                peer.SetImageSampleDistance(1.0)
+            volume = add_volume(peer)
+            for config in fixed:
+                peer.SetSampleDistance(config.step * spacing)
+                seconds, frames = timed(self.window.Render)
+                rgba = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA")).copy()
+                runs.append(Run(scene.name, path, name, config, seconds, frames, rgba))
+                progress.step("%s: %s %s" % (scene.name, name, config.label))
+            renderer.RemoveVolume(volume)
+            renderer.ReleaseGraphicsResources(self.window)
+
+        for run in runs:
+            compare(run, reference_image, width, height)
+        images = {"width": width, "height": height, "reference": reference.rgba}
+        self.window.RemoveRenderer(renderer)
+        return runs, images
+
+
+# --- convergence and cost ----------------------------------------------------------------------
+
+
+# The convergence study's series: fixed steps (voxels) and tolerances.
+CONVERGENCE = {
+    False: {"points": 33, "pixels": 32,
+            "riemann": (4.0, 2.83, 2.0, 1.41, 1.0, 0.71, 0.5, 0.35, 0.25, 0.125, 0.0625),
+            "simpson": (4.0, 2.83, 2.0, 1.41, 1.0, 0.71, 0.5, 0.35, 0.25),
+            "tolerances": (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)},
+    True: {"points": 17, "pixels": 12, "riemann": (4.0, 2.0, 1.0), "simpson": (4.0, 2.0, 1.0),
+           "tolerances": (1e-2, 1e-3)},
+}
+# The adaptive series' steps there: h_max well above the scenes' so that epsilon, not h_max,
+# sets the step on smooth data.
+CONVERGENCE_TUNING = (0.5, 0.1, 16.0)
+
+
+def convergence_count(quick):
+    plan = CONVERGENCE[quick]
+    return 2 * (2 * len(plan["riemann"]) + len(plan["simpson"]) + len(plan["tolerances"]))
+
+
+def convergence(quick, progress):
+    """Error against evaluations per ray on the CPU path, for the midpoint and stock Riemann
+    sums, fixed-step Simpson (the coupled method with h0 = h_min = h_max under the paper control,
+    which accepts every step at h_min) and adaptive coupled (budget), on smooth data (a linear
+    field: trilinear interpolation is exact) and on trilinear data (Marschner-Lobb)."""
+    plan = CONVERGENCE[quick]
+    points, pixels = plan["points"], plan["pixels"]
+    riemann, simpson, tolerances = plan["riemann"], plan["simpson"], plan["tolerances"]
+    datasets = [("linear field %d^3 (smooth)" % points, ramp(points)),
+                ("Marschner-Lobb %d^3 (trilinear)" % points, marschner_lobb(points))]
+    rows = []
+    for name, data in datasets:
+        prop = volume_property("MarschnerLobbSmooth", data)
+        # A unit distance of a tenth of the volume: rays absorb a fair share of their light.
+        prop.SetScalarOpacityUnitDistance(points / 10.0)
+        renderer = vtk.vtkRenderer()
+        volume = vtk.vtkVolume()
+        volume.SetMapper(vtk.vtkOpenGLGPUVolumeRayCastMapper())
+        volume.GetMapper().SetInputData(data)
+        renderer.AddVolume(volume)
+        set_view(renderer, Scene("", "", None, "", (30.0, 20.0, True), pixels))
+        cpu = vtkAdaptiveVolumeIntegrator()
+        cpu.SetInputData(data)
+        cpu.SetVolumeProperty(prop)
+        cpu.SetCamera(renderer.GetActiveCamera())
+        cpu.SetOutputSize(pixels, pixels)
+        cpu.SetIntegrationMethodToReference()
+        cpu.SetReferenceTolerance(1e-10)
+        cpu.Update()
+        out = cpu.GetOutput().GetPointData()
+        reference = vtk_to_numpy(out.GetArray("RGBA")).copy()
+        covered = vtk_to_numpy(out.GetArray("Evaluations")) > 0
+
+        def measure(series, parameter):
+            cpu.Update()
+            out = cpu.GetOutput().GetPointData()
+            error = np.abs(vtk_to_numpy(out.GetArray("RGBA")) - reference)[covered].max(axis=1)
+            rows.append({"data": name, "series": series, "parameter": parameter,
+                         "evaluations": float(vtk_to_numpy(out.GetArray("Evaluations"))[covered]
+                                              .mean()),
+                         "mean_error": float(error.mean()), "max_error": float(error.max())})
+            progress.step("convergence: %s %s %g" % (name, series, parameter))
+
+        cpu.SetIntegrationMethodToRiemann()
+        for placement in ("Midpoint", "Stock"):
+            getattr(cpu, "SetRiemannPlacementTo" + placement)()
+            for h in riemann:
+                cpu.SetRiemannStep(h)
+                measure("Riemann " + placement.lower(), h)
+        cpu.SetRiemannPlacementToMidpoint()
+        cpu.SetIntegrationMethodToCoupled()
+        cpu.SetErrorControlToPaper()
+        for h in simpson:
+            configure_steps(cpu, h, h, h)
+            measure("Simpson fixed step", h)
+        cpu.SetErrorControlToBudget()
+        configure_steps(cpu, *CONVERGENCE_TUNING)
+        for eps in tolerances:
+            cpu.SetTolerance(eps)
+            measure("Coupled budget", eps)
+    return rows
+
+
+def configure_steps(algorithm, h0, hmin, hmax):
+    """Sets (h0, h_min, h_max), widening first so that no intermediate state is invalid."""
+    algorithm.SetMinStep(min(hmin, algorithm.GetMinStep()))
+    algorithm.SetMaxStep(max(hmax, algorithm.GetMaxStep()))
+    algorithm.SetInitialStep(h0)
+    algorithm.SetMinStep(hmin)
+    algorithm.SetMaxStep(hmax)
+
+
+# The cost study: volume sizes at a fixed image size, image sizes at a fixed volume size.
+COST = {False: {"volumes": (64, 128, 256), "images": (32, 64, 128), "volume": 128, "image": 64},
+        True: {"volumes": (16, 24, 32), "images": (16, 24, 32), "volume": 24, "image": 24}}
+COST_CONFIGS = (Config("Riemann", step=0.5),
+                Config("Coupled", tolerance=0.005, control="budget", tuning="cpu"))
+
+
+def cost_cases(quick):
+    """(volume points, image pixels): the volumes at the fixed image, the images at the fixed
+    volume, the shared case once."""
+    plan = COST[quick]
+    return list(dict.fromkeys([(n, plan["image"]) for n in plan["volumes"]]
+                              + [(plan["volume"], p) for p in plan["images"]]))
+
+
+def cost_growth(quick, bench, progress):
+    """Time and evaluations per ray of Riemann h = 0.5 and coupled (budget) epsilon = 0.005 on
+    both paths, against the volume size (image fixed) and the image size (volume fixed)."""
+    rows = []
+    for points, pixels in cost_cases(quick):
+        scene = Scene("cost", "", lambda: marschner_lobb(points), "MarschnerLobbSmooth",
+                      (30.0, 20.0, True), pixels)
+        data = scene.data()
+        prop = volume_property(scene.preset, data)
+        renderer = vtk.vtkRenderer()
+        bench.window.SetSize(pixels, pixels)
+        bench.window.AddRenderer(renderer)
+        mapper = vtkAdaptiveVolumeMapper()
+        mapper.SetInputData(data)
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        renderer.AddVolume(volume)
+        set_view(renderer, scene)
+        cpu = vtkAdaptiveVolumeIntegrator()
+        cpu.SetInputData(data)
+        cpu.SetVolumeProperty(prop)
+        cpu.SetCamera(renderer.GetActiveCamera())
+        cpu.SetOutputSize(pixels, pixels)
+
+        def integrate():
+            cpu.Modified()
+            cpu.Update()
+
+        capture = vtkAdaptiveVolumeFloatCapture()
+        capture.SetRenderer(renderer)
+        capture.SetMapper(mapper)
+        for config in COST_CONFIGS:
+            configure(cpu, config)
+            cpu_seconds, _ = timed(integrate)
+            evaluations = vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray("Evaluations"))
+            configure(mapper, config)
+            gl_seconds, _ = timed(bench.window.Render)
+            counts = vtk_to_numpy(capture.Capture().GetPointData().GetArray("Evaluations"))
+            rows.append({"volume": points, "pixels": pixels, "method": config.label,
+                         "cpu_seconds": cpu_seconds, "gl_seconds": gl_seconds,
+                         "cpu_evaluations": float(evaluations[evaluations > 0].mean()),
+                         "gl_evaluations": float(counts[evaluations > 0].mean())})
+            progress.step("cost: %d^3, %d^2, %s" % (points, pixels, config.label))
+        renderer.ReleaseGraphicsResources(bench.window)
+        bench.window.RemoveRenderer(renderer)
+    return rows
+
+
+# --- main --------------------------------------------------------------------------------------
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="tiny scenes and a subset of the methods (under a minute): a check "
+                             "that the benchmark works, not a measurement")
+    parser.add_argument("--out", default="benchmark-output", help="output folder")
+    parser.add_argument("--readme", help="also write the results section into this README")
+    parser.add_argument("--scenes", nargs="+", metavar="NAME",
+                        help="only these scenes (default: all of the mode's)")
+    args = parser.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+
+    if args.quick:
+        steps, tolerances, tunings = (0.5, BASELINE_STEP), (0.005,), ("cpu",)
+    else:
+        steps, tolerances, tunings = RIEMANN_STEPS, TOLERANCES, tuple(TUNINGS)
+    bench = Bench(steps, tolerances, tunings)
+    scenes = default_scenes(args.quick)
+    if args.scenes:
+        unknown = set(args.scenes) - {s.name for s in scenes}
+        if unknown:
+            parser.error("unknown scenes %s; known: %s" % (", ".join(sorted(unknown)),
+                                                           ", ".join(s.name for s in scenes)))
+        scenes = [s for s in scenes if s.name in args.scenes]
+    started = time.strftime("%Y-%m-%d %H:%M %Z")
+    wall = time.perf_counter()
+    progress = Progress(len(scenes) * bench.runs_per_scene() + convergence_count(args.quick)
+                        + len(cost_cases(args.quick)) * len(COST_CONFIGS))
+
+    runs, images = [], {}
+    for scene in scenes:
+        scene_runs, scene_images = bench.scene(scene, progress)
+        runs += scene_runs
+        images[scene.name] = (scene, scene_images, scene_runs)
+    convergence_rows = convergence(args.quick, progress)
+    cost_rows = cost_growth(args.quick, bench, progress)
+
+    machine = {
+        "date": started,
+        "command": "bash Testing/Benchmarks/run-benchmark.sh" + (" --quick" if args.quick else ""),
+        "cpu": report.cpu_name(),
+        "cores": os.cpu_count(),
+        "system": "%s %s" % (platform.system(), platform.release()),
+        "vtk": vtk.vtkVersion.GetVTKVersion(),
+        "renderer": bench.renderer_string,
+        "seconds": time.perf_counter() - wall,
+        "quick": args.quick,
+    }
+    report.write_all(args.out, machine, runs, images, convergence_rows, cost_rows,
+                     tolerances=TOLERANCES, table_tolerance=TABLE_TOLERANCE,
+                     kept_fraction=KEPT_FRACTION, baseline_step=BASELINE_STEP,
+                     readme=args.readme)
+    print("wrote %s (%.0f s)" % (args.out, machine["seconds"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
