@@ -1,5 +1,6 @@
 #include "vtkAdaptiveVolumeIntegrator.h"
 
+#include "avrImage.h"
 #include "avrIntegrator.h"
 #include "vtkAdaptiveVolumeModel.h"
 #include "vtkAdaptiveVolumeSettings.h"
@@ -242,11 +243,16 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
   toWorld->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / height, -1.0, 1.0));
   toWorld->Invert();
-  auto unproject = [&toWorld](double x, double y, double z) {
-    double p[4] = { x, y, z, 1.0 };
-    toWorld->MultiplyPoint(p, p);
-    return glm::dvec3(p[0], p[1], p[2]) / p[3];
-  };
+  avr::ImageRays rays;
+  rays.Width = width;
+  rays.Height = height;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      rays.NdcToWorld[c][r] = toWorld->GetElement(r, c); // GLM is column-major
+    }
+  }
 
   output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   output->SetSpacing(1.0, 1.0, 1.0);
@@ -267,33 +273,12 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
   {
     const int row1 = std::min(height, row0 + rowsPerChunk);
     vtkSMPTools::For(row0, row1, [&](int begin, int end) {
-      vtkTypeInt64 localEvaluations = 0, localTruncated = 0;
       for (int j = begin; j < end; ++j)
       {
-        const double y = 2.0 * (j + 0.5) / height - 1.0;
-        for (int i = 0; i < width; ++i)
-        {
-          const double x = 2.0 * (i + 0.5) / width - 1.0;
-          const glm::dvec3 nearPoint = unproject(x, y, -1.0);
-          const glm::dvec3 farPoint = unproject(x, y, 1.0);
-          const vtkIdType pixel = static_cast<vtkIdType>(j) * width + i;
-          avr::Ray ray;
-          avr::RayResult r;
-          if (avr::MakeRay(model.GetField(), nearPoint, farPoint - nearPoint, ray))
-          {
-            r = avr::IntegrateRay(scene, ray, settings);
-          }
-          for (int c = 0; c < 4; ++c)
-          {
-            color[4 * pixel + c] = static_cast<float>(r.Rgba[c]);
-          }
-          count[pixel] = r.Evaluations;
-          localEvaluations += r.Evaluations;
-          localTruncated += r.Truncated ? 1 : 0;
-        }
+        const avr::RowCost cost = avr::IntegrateRow(scene, settings, rays, j, color, count);
+        totalEvaluations += cost.Evaluations;
+        truncated += cost.TruncatedRays;
       }
-      totalEvaluations += localEvaluations;
-      truncated += localTruncated;
     });
     this->UpdateProgress(static_cast<double>(row1) / height);
     if (this->GetAbortExecute())

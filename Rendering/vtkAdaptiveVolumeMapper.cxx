@@ -2,6 +2,7 @@
 
 #include "avrConstants.h"
 #include "avrIntegrator.h"
+#include "avrShaderInputs.h"
 #include "vtkAdaptiveVolumeModel.h"
 #include "vtkAdaptiveVolumeSettings.h"
 
@@ -37,15 +38,6 @@ vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
 namespace
 {
-// The shader's breakpoint array (its binary search is written out for 64), one slot kept as
-// the end marker.
-constexpr int BreakpointSlots = 64;
-constexpr int MaxBreakpoints = BreakpointSlots - 1;
-constexpr float NoBreakpoint = 1e30f;
-
-// A block slope the shader reads as "no bound" (nearest reconstruction jumps).
-constexpr float NoSlopeBound = 1e30f;
-
 // VTK's template tags the GLSL goes into: the declarations after computeRayDirection() (so
 // after computeOpacity and computeColor), the integration in place of the per-sample
 // compositing inside the marching loop.
@@ -56,14 +48,10 @@ const char* const ImplementationTag = "//VTK::Shading::Impl";
 struct vtkAdaptiveVolumeMapper::vtkInternals
 {
   vtkAdaptiveVolumeModel Model;
-  vtkNew<vtkTextureObject> Blocks; // RGBA32F: min, max, slope, empty (table coordinates)
+  vtkNew<vtkTextureObject> Blocks; // RGBA32F: Tables.Blocks
   int BlocksFieldVersion = -1;
   int BlocksTransferVersion = -1;
-  glm::ivec3 BlockCount{ 0 };
-  std::vector<float> Breakpoints;
-  double VoxelSize = 1.0;
-  float TexelMap[2] = { 0.0f, 0.0f }; // see avr_texelMap
-  double TauMax = 0.0;
+  avr::ShaderTables Tables;
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;               // the switches of what is installed there
@@ -98,7 +86,7 @@ vtkAdaptiveVolumeMapper::~vtkAdaptiveVolumeMapper()
 //------------------------------------------------------------------------------
 int vtkAdaptiveVolumeMapper::GetMaxBreakpoints()
 {
-  return MaxBreakpoints;
+  return avr::ShaderMaxBreakpoints;
 }
 
 //------------------------------------------------------------------------------
@@ -175,56 +163,23 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   {
     return true;
   }
-  const avr::Volume& field = in.Model.GetField();
-  const avr::TransferFunction& transfer = in.Model.GetTransfer();
-  // Table coordinates: VTK's tables span the data range.
-  const double* range = in.Model.GetScalarRange();
-  const double span = range[1] > range[0] ? range[1] - range[0] : 1.0;
-  auto toTable = [range, span](double s) {
-    return static_cast<float>(std::max(-1e30, std::min(1e30, (s - range[0]) / span)));
-  };
-
-  in.BlockCount = field.GetBlockCount();
-  std::vector<float> texels;
-  texels.reserve(4 * static_cast<size_t>(in.BlockCount.x) * in.BlockCount.y * in.BlockCount.z);
-  for (int z = 0; z < in.BlockCount.z; ++z)
-  {
-    for (int y = 0; y < in.BlockCount.y; ++y)
-    {
-      for (int x = 0; x < in.BlockCount.x; ++x)
-      {
-        const avr::BlockRange& b = field.GetBlock({ x, y, z });
-        texels.push_back(toTable(b.MinScalar));
-        texels.push_back(toTable(b.MaxScalar));
-        texels.push_back(std::isfinite(b.MaxSlope) ? static_cast<float>(b.MaxSlope / span)
-                                                   : NoSlopeBound);
-        texels.push_back(transfer.MaxOpacity(b.MinScalar, b.MaxScalar) > 0.0 ? 0.0f : 1.0f);
-      }
-    }
-  }
+  // 8-bit textures are normalised by GL as k / 255 (unsigned) and k / 127 (signed).
+  const int type = in.Integrated->GetScalarType();
+  const double texelUnit = type == VTK_UNSIGNED_CHAR ? 255.0 : type == VTK_SIGNED_CHAR ? 127.0 : 0.0;
+  in.Tables = avr::MakeShaderTables(in.Model.GetField(), in.Model.GetTransfer(),
+    in.Model.GetScalarRange(), texelUnit, property->GetScalarOpacityUnitDistance(0));
+  const glm::ivec3& blocks = in.Tables.BlockCount;
   in.Blocks->SetContext(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()));
   in.Blocks->SetWrapS(vtkTextureObject::ClampToEdge);
   in.Blocks->SetWrapT(vtkTextureObject::ClampToEdge);
   in.Blocks->SetWrapR(vtkTextureObject::ClampToEdge);
-  if (!in.Blocks->Create3DFromRaw(in.BlockCount.x, in.BlockCount.y, in.BlockCount.z, 4,
-        VTK_FLOAT, texels.data()))
+  if (!in.Blocks->Create3DFromRaw(
+        blocks.x, blocks.y, blocks.z, 4, VTK_FLOAT, in.Tables.Blocks.data()))
   {
-    vtkErrorMacro(<< "Could not create the " << in.BlockCount.x << " x " << in.BlockCount.y
-                  << " x " << in.BlockCount.z << " min-max block texture.");
+    vtkErrorMacro(<< "Could not create the " << blocks.x << " x " << blocks.y << " x "
+                  << blocks.z << " min-max block texture.");
     return false;
   }
-  in.Breakpoints.clear();
-  for (double b : transfer.GetBreakpoints())
-  {
-    in.Breakpoints.push_back(toTable(b));
-  }
-  in.VoxelSize = field.GetVoxelSize();
-  // 8-bit textures are normalised by GL as k / 255 (unsigned) and k / 127 (signed).
-  const int type = in.Integrated->GetScalarType();
-  const double texelUnit = type == VTK_UNSIGNED_CHAR ? 255.0 : type == VTK_SIGNED_CHAR ? 127.0 : 0.0;
-  in.TexelMap[0] = static_cast<float>(texelUnit / span);
-  in.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
-  in.TauMax = -std::log1p(-AVR_ALPHA_MAX) / property->GetScalarOpacityUnitDistance(0);
   in.BlocksFieldVersion = in.Model.GetFieldVersion();
   in.BlocksTransferVersion = in.Model.GetTransferVersion();
   return true;
@@ -234,30 +189,21 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
 void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  const bool adaptive = this->IntegrationMethod != RIEMANN;
-  const bool nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   // The switches that choose the GLSL: the code is composed only when they change.
-  std::ostringstream defines;
-  defines << "\n#define AVR_BREAKPOINT_SLOTS " << BreakpointSlots << "\n"
-          << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
-          << "#define AVR_NEAREST " << (nearest ? 1 : 0) << "\n"
-          << "#define AVR_EXACT_TRILINEAR " << (this->ExactInterpolation ? 1 : 0) << "\n"
-          << "#define AVR_OUTPUT_EVALUATIONS " << (this->EvaluationOutput ? 1 : 0) << "\n";
-  if (adaptive)
-  {
-    defines << "#define AVR_PAPER " << (this->ErrorControl == PAPER ? 1 : 0) << "\n"
-            << "#define AVR_COUPLED " << (this->IntegrationMethod == COUPLED ? 1 : 0) << "\n";
-  }
-  else
-  {
-    defines << "#define AVR_RIEMANN_STOCK " << (this->RiemannPlacement == STOCK ? 1 : 0) << "\n";
-  }
-  if (in.ShaderVolume == vol && in.ShaderDefines == defines.str())
+  avr::ShaderSwitches switches;
+  switches.IntegrationMethod = static_cast<avr::Method>(this->IntegrationMethod);
+  switches.Control = static_cast<avr::ErrorControl>(this->ErrorControl);
+  switches.Placement = static_cast<avr::RiemannPlacement>(this->RiemannPlacement);
+  switches.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  switches.ExactInterpolation = this->ExactInterpolation;
+  switches.EvaluationOutput = this->EvaluationOutput;
+  const std::string defines = avr::ShaderDefines(switches);
+  if (in.ShaderVolume == vol && in.ShaderDefines == defines)
   {
     return; // unchanged: no rebuild
   }
-  const std::string declarations = defines.str() + avrConstantsFS + "\n" + avrModelFS + "\n" +
-    (adaptive ? avrAdaptiveFS : avrRiemannFS) + "\n" + avrRayCastFS + "\n";
+  const std::string declarations = avr::ShaderDeclarations(
+    switches, { avrConstantsFS, avrModelFS, avrRiemannFS, avrAdaptiveFS, avrRayCastFS });
   if (in.ShaderVolume && in.ShaderVolume != vol)
   {
     this->RemoveShader(in.ShaderVolume);
@@ -269,7 +215,7 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
     DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
   shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
   in.ShaderVolume = vol;
-  in.ShaderDefines = defines.str();
+  in.ShaderDefines = defines;
 }
 
 //------------------------------------------------------------------------------
@@ -409,16 +355,17 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  if (static_cast<int>(in.Breakpoints.size()) > MaxBreakpoints)
+  if (in.Tables.BreakpointCount > avr::ShaderMaxBreakpoints)
   {
     this->RenderStock(ren, vol,
-      "transfer functions with more than " + std::to_string(MaxBreakpoints) + " breakpoints");
+      "transfer functions with more than " + std::to_string(avr::ShaderMaxBreakpoints) +
+        " breakpoints");
     return;
   }
   this->FallbackReason.clear();
 
   // One table sample distance for every step (a voxel): tau undoes its correction.
-  this->SetSampleDistance(static_cast<float>(in.VoxelSize));
+  this->SetSampleDistance(static_cast<float>(in.Tables.VoxelSize));
   this->InstallShader(vol);
   in.Active = true;
   in.UniformsSet = false;
@@ -445,26 +392,28 @@ void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, v
   {
     return;
   }
-  const float voxel = static_cast<float>(in.VoxelSize);
   program->SetUniformi("avr_uniformsFrame", in.Frame);
-  program->SetUniformf("avr_tolerance", static_cast<float>(this->Tolerance));
-  program->SetUniformf("avr_initialStep", static_cast<float>(this->InitialStep) * voxel);
-  program->SetUniformf("avr_minStep", static_cast<float>(this->MinStep) * voxel);
-  program->SetUniformf("avr_maxStep", static_cast<float>(this->MaxStep) * voxel);
-  program->SetUniformf("avr_riemannStep", static_cast<float>(this->RiemannStep) * voxel);
-  program->SetUniformi("avr_maxStepsPerRay", this->MaxStepsPerRay);
-  const glm::ivec3 dims = in.Model.GetField().GetDimensions();
-  const float dimensions[3] = { float(dims.x), float(dims.y), float(dims.z) };
-  program->SetUniform3f("avr_dimensions", dimensions);
-  program->SetUniform2f("avr_texelMap", in.TexelMap);
-  program->SetUniformf("avr_tauMax", static_cast<float>(in.TauMax));
   program->SetUniformi("avr_blocks", in.Blocks->GetTextureUnit());
-  const float blockCount[3] = { float(in.BlockCount.x), float(in.BlockCount.y),
-    float(in.BlockCount.z) };
-  program->SetUniform3f("avr_blockCount", blockCount);
-  std::vector<float> breakpoints(in.Breakpoints);
-  breakpoints.resize(BreakpointSlots, NoBreakpoint);
-  program->SetUniform1fv("avr_breakpoints", BreakpointSlots, breakpoints.data());
+  for (const avr::ShaderUniform& u :
+    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables))
+  {
+    const float* v = u.Values.data();
+    switch (u.Values.size())
+    {
+      case 1:
+        u.Integer ? program->SetUniformi(u.Name.c_str(), static_cast<int>(v[0]))
+                  : program->SetUniformf(u.Name.c_str(), v[0]);
+        break;
+      case 2:
+        program->SetUniform2f(u.Name.c_str(), v);
+        break;
+      case 3:
+        program->SetUniform3f(u.Name.c_str(), v);
+        break;
+      default:
+        program->SetUniform1fv(u.Name.c_str(), static_cast<int>(u.Values.size()), v);
+    }
+  }
   in.UniformsSet = true;
 }
 

@@ -1,10 +1,14 @@
 add_library(AdaptiveVolumeCore OBJECT
   avrConstants.h
+  avrImage.cxx
+  avrImage.h
   avrIntegrator.cxx
   avrIntegrator.h
   avrModel.cxx
   avrModel.h
-  avrReference.cxx)
+  avrReference.cxx
+  avrShaderInputs.cxx
+  avrShaderInputs.h)
 set_target_properties(AdaptiveVolumeCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(AdaptiveVolumeCore PUBLIC cxx_std_17)
 target_include_directories(AdaptiveVolumeCore PUBLIC

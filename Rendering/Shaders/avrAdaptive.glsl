@@ -6,7 +6,7 @@
 // AVR_COUPLED (the outer step restarts at each inner step, else it keeps its own size).
 
 // How the error of a step is judged and corrected: the two error controls differ only here.
-struct Control
+struct avrControl
 {
   float InnerSlope;  // tolerance per unit length for the inner integral
   float OuterSlope;  // tolerance per unit length for the outer integral
@@ -35,15 +35,15 @@ void growAfterSuccess(inout int successes, inout float h, float maxStep)
 
 // The step after a rejection of h: half of it, clamped first at h_min, then at the floor. A
 // step within round-off of h_min counts as at h_min, as step ends snap to cuts and exits.
-float halvedStep(Control control, float h, float roundOff)
+float halvedStep(avrControl control, float h, float roundOff)
 {
   float clampAt = h > control.MinStep + roundOff ? control.MinStep : control.Floor;
   return max(0.5 * h, clampAt);
 }
 
-Control makeControl(float rayLength)
+avrControl makeControl(float rayLength)
 {
-  Control c;
+  avrControl c;
   c.MinStep = avr_minStep;
 #if AVR_PAPER
   // The slides halve and double epsilon with h; tying it to h says the same and stays
@@ -72,9 +72,9 @@ Control makeControl(float rayLength)
 }
 
 // The five equally spaced nodes of a Simpson step [a, a + h]: D uses all five, S nodes 0, 2, 4.
-struct StepNodes
+struct avrStepNodes
 {
-  Sample Node[5];
+  avrSample Node[5];
   int Known; // bit i: node i is evaluated for the current step
 };
 
@@ -107,7 +107,7 @@ vec3 richardson(vec3 d, vec3 s, bool signedReturn)
   return d + (signedReturn ? e : abs(e));
 }
 
-void evaluateNode(Ray ray, float a, float h, int i, inout StepNodes n, inout int evaluations)
+void evaluateNode(avrRay ray, float a, float h, int i, inout avrStepNodes n, inout int evaluations)
 {
   if ((n.Known & (1 << i)) == 0)
   {
@@ -116,7 +116,7 @@ void evaluateNode(Ray ray, float a, float h, int i, inout StepNodes n, inout int
   }
 }
 
-void evaluateNodes(Ray ray, float a, float h, inout StepNodes n, inout int evaluations)
+void evaluateNodes(avrRay ray, float a, float h, inout avrStepNodes n, inout int evaluations)
 {
   evaluateNode(ray, a, h, 0, n, evaluations);
   evaluateNode(ray, a, h, 1, n, evaluations);
@@ -127,7 +127,7 @@ void evaluateNodes(Ray ray, float a, float h, inout StepNodes n, inout int evalu
 }
 
 // After a rejection the left half's nodes 0, 2, 4 are the old nodes 0, 1, 2 (when h halved).
-void halveNodes(inout StepNodes n, bool exactHalf)
+void halveNodes(inout avrStepNodes n, bool exactHalf)
 {
   if (exactHalf)
   {
@@ -142,13 +142,13 @@ void halveNodes(inout StepNodes n, bool exactHalf)
 }
 
 // After an accepted step its end is the next step's start.
-void advanceNodes(inout StepNodes n)
+void advanceNodes(inout avrStepNodes n)
 {
   n.Node[0] = n.Node[4];
   n.Known = 1;
 }
 
-bool allTauZero(StepNodes n)
+bool allTauZero(avrStepNodes n)
 {
   return n.Node[0].Tau == 0.0 && n.Node[1].Tau == 0.0 && n.Node[2].Tau == 0.0 &&
     n.Node[3].Tau == 0.0 && n.Node[4].Tau == 0.0;
@@ -159,7 +159,7 @@ bool allTauZero(StepNodes n)
 // absolutely). A breakpoint in that reach is unseen, and so is one the two samples straddle
 // where s could turn back: by the time the guard runs, such a straddle is a crossing at a
 // step end (see firstCrossing), trusted only where s is monotone between the samples.
-bool pairRefuses(BlockRange block, float reach, float u, float v)
+bool pairRefuses(avrBlockRange block, float reach, float u, float v)
 {
   float lo = block.MinScalar;
   float hi = block.MaxScalar;
@@ -183,11 +183,11 @@ bool pairRefuses(BlockRange block, float reach, float u, float v)
 // The guard: could s(t) on [a, a + h] meet a transfer-function breakpoint that the samples do
 // not show? Each pair of neighbouring samples is asked (pairRefuses), with the slope bound of
 // the blocks the step crosses.
-bool guardRefuses(Ray ray, float a, float h, StepNodes n)
+bool guardRefuses(avrRay ray, float a, float h, avrStepNodes n)
 {
   vec3 g0 = indexAt(ray, a);
   vec3 g1 = indexAt(ray, a + h);
-  BlockRange block = getRange(min(g0, g1), max(g0, g1));
+  avrBlockRange block = getRange(min(g0, g1), max(g0, g1));
   float reach = block.MaxSlope * 0.25 * h;
   return pairRefuses(block, reach, n.Node[0].Scalar, n.Node[1].Scalar) ||
     pairRefuses(block, reach, n.Node[1].Scalar, n.Node[2].Scalar) ||
@@ -219,7 +219,7 @@ float quarterCrossing(float a, float h, float snap, int i, float u, float v)
 // breakpoint; a + h if there is none. Crossings within AVR_CROSSING_SNAP of the step, or within
 // round-off, of an end are on that end: a jump of nearest reconstruction would otherwise be cut
 // at ever closer estimates, down to steps that no longer advance t.
-float firstCrossing(float a, float h, float roundOff, StepNodes n)
+float firstCrossing(float a, float h, float roundOff, avrStepNodes n)
 {
   float snap = max(AVR_CROSSING_SNAP * h, roundOff);
   float t = quarterCrossing(a, h, snap, 0, n.Node[0].Scalar, n.Node[1].Scalar);
@@ -242,7 +242,7 @@ float firstCrossing(float a, float h, float roundOff, StepNodes n)
 
 // Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
 // range, returns where the ray leaves that block; otherwise returns t.
-float emptyBlockExit(Ray ray, float t)
+float emptyBlockExit(avrRay ray, float t)
 {
   vec3 g = indexAt(ray, t);
   vec3 d = ray.IndexDirection;
@@ -258,7 +258,7 @@ float emptyBlockExit(Ray ray, float t)
 }
 
 // T at the five nodes of [a, a + h] from T(a) = Ta.
-void transmittanceAtNodes(Ray ray, Control control, float a, float h, StepNodes n, float Ta,
+void transmittanceAtNodes(avrRay ray, avrControl control, float a, float h, avrStepNodes n, float Ta,
   out float T[5], inout int evaluations)
 {
   float t0 = n.Node[0].Tau;
@@ -293,14 +293,14 @@ void transmittanceAtNodes(Ray ray, Control control, float a, float h, StepNodes 
 // The outer integral of C tau T over the inner step [a, a + H], with T(a) = Ta, in sub-steps
 // of its own adaptive size hOut. The inner step's nodes serve its first sub-step when that
 // covers the whole inner step.
-void outerIntegral(Ray ray, Control control, float roundOff, float a, float H, float Ta,
-  StepNodes inner, inout float hOut, inout int outerSuccesses, inout vec3 color,
-  inout RayResult result)
+void outerIntegral(avrRay ray, avrControl control, float roundOff, float a, float H, float Ta,
+  avrStepNodes inner, inout float hOut, inout int outerSuccesses, inout vec3 color,
+  inout avrRayResult result)
 {
   float b = a + H;
   // A step at the floor passes; the margin is the one the step ends snap with.
   float floorStep = control.Floor + roundOff;
-  StepNodes n = inner;
+  avrStepNodes n = inner;
   if (H > hOut + roundOff)
   {
     n.Known = 1; // the first sub-step is shorter than the inner step: only its start is shared
@@ -347,11 +347,11 @@ void outerIntegral(Ray ray, Control control, float roundOff, float a, float H, f
   }
 }
 
-RayResult integrateAdaptive(Ray ray)
+avrRayResult integrateAdaptive(avrRay ray)
 {
-  RayResult result = RayResult(vec4(0.0), 0.0, 0, 0, 0, false);
+  avrRayResult result = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
   float L = ray.T1 - ray.T0;
-  Control control = makeControl(L);
+  avrControl control = makeControl(L);
   float stopT = avr_tolerance * AVR_TERMINATION_FRACTION;
   float roundOff = AVR_STEP_ROUND_OFF * L;
   // A step at the floor passes; the margin is the one the step ends snap with.
@@ -365,7 +365,7 @@ RayResult integrateAdaptive(Ray ray)
   int innerSuccesses = 1; // as the slides: the first success already doubles
   int outerSuccesses = 1;
   float cutEnd = ray.T1; // where the current step must end: a breakpoint crossing ahead
-  StepNodes n;
+  avrStepNodes n;
   n.Known = 0;
   while (ray.T1 - t > roundOff && T >= stopT)
   {
@@ -443,7 +443,7 @@ RayResult integrateAdaptive(Ray ray)
   return result;
 }
 
-RayResult integrateRay(Ray ray)
+avrRayResult integrateRay(avrRay ray)
 {
   return integrateAdaptive(ray);
 }

@@ -7,7 +7,8 @@
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
 // 0 and 1 are the ends of the data range the transfer-function tables span); lengths are
-// dataset lengths, as the CPU path's world lengths; positions along a ray are t.
+// dataset lengths, as the CPU path's world lengths; positions along a ray are t. GLSL has no
+// namespaces: the core's avr::Ray is avrRay here, and so on (VTK 9.5 declares a Ray of its own).
 
 // Loops over a fixed few items are written out by hand here and in the integrators:
 // llvmpipe unrolls none and ends all of a shader's loops after 65535 iterations counted
@@ -43,7 +44,7 @@ uniform vec3 avr_blockCount;
 uniform float avr_breakpoints[AVR_BREAKPOINT_SLOTS]; // sorted, table coordinates; 1e30 after
 
 // A ray clipped to the volume and to the depth buffer, in index coordinates (point i at i).
-struct Ray
+struct avrRay
 {
   vec3 IndexOrigin;
   vec3 IndexDirection; // per unit dataset length
@@ -51,14 +52,14 @@ struct Ray
   float T1;
 };
 
-struct Sample
+struct avrSample
 {
   float Scalar;
   float Tau;
   vec3 Color;
 };
 
-struct BlockRange
+struct avrBlockRange
 {
   float MinScalar;
   float MaxScalar;
@@ -68,7 +69,7 @@ struct BlockRange
 // The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
 // plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
 // the opaque geometry in the depth buffer or a clipping plane (g_rayTermination).
-bool makeRay(out Ray ray)
+bool makeRay(out avrRay ray)
 {
   // g_dirStep is one in_sampleDistance of dataset length, in texture coordinates; texel i
   // is centred at (i + 0.5) / N.
@@ -103,7 +104,7 @@ bool makeRay(out Ray ray)
   return t1 > t0;
 }
 
-vec3 indexAt(Ray ray, float t)
+vec3 indexAt(avrRay ray, float t)
 {
   return ray.IndexOrigin + t * ray.IndexDirection;
 }
@@ -159,9 +160,9 @@ float tauFromTable(float alphaTable)
   return min(optical / in_sampleDistance, avr_tauMax);
 }
 
-Sample evaluate(Ray ray, float t)
+avrSample evaluate(avrRay ray, float t)
 {
-  Sample s;
+  avrSample s;
   s.Scalar = sampleScalar(indexAt(ray, t));
   if (isnan(s.Scalar))
   {
@@ -185,7 +186,7 @@ ivec3 blockAt(vec3 g, vec3 d)
 }
 
 // Adds block b0 + offset (clamped to b1) to the range r.
-void unionBlock(inout BlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
+void unionBlock(inout avrBlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
 {
   vec4 b = texelFetch(avr_blocks, min(b0 + offset, b1), 0);
   r.MinScalar = min(r.MinScalar, b.x);
@@ -196,16 +197,16 @@ void unionBlock(inout BlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
 // Union of the ranges of the blocks overlapping the index-space box [lo, hi]. Unlike the C++
 // (any box), at most two blocks per axis, written out: a wider box gets the range that bounds
 // nothing (the guard then halves the step).
-BlockRange getRange(vec3 lo, vec3 hi)
+avrBlockRange getRange(vec3 lo, vec3 hi)
 {
   ivec3 last = ivec3(avr_blockCount) - 1;
   ivec3 b0 = clamp(ivec3(floor(lo / float(AVR_BLOCK_CELLS))), ivec3(0), last);
   ivec3 b1 = clamp(ivec3(floor(hi / float(AVR_BLOCK_CELLS))), ivec3(0), last);
   if (any(greaterThan(b1 - b0, ivec3(1))))
   {
-    return BlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND);
+    return avrBlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND);
   }
-  BlockRange r = BlockRange(1e30, -1e30, 0.0);
+  avrBlockRange r = avrBlockRange(1e30, -1e30, 0.0);
   unionBlock(r, b0, b1, ivec3(0, 0, 0));
   unionBlock(r, b0, b1, ivec3(1, 0, 0));
   unionBlock(r, b0, b1, ivec3(0, 1, 0));
@@ -262,7 +263,7 @@ bool hasUnseenBreakpoint(float lo, float hi, float seenLo, float seenHi)
 }
 
 // What an integrator returns, as avr::RayResult.
-struct RayResult
+struct avrRayResult
 {
   vec4 Rgba;           // premultiplied colour, alpha = 1 - T(t1)
   float ErrorEstimate; // the integrator's own bound on the error of any channel

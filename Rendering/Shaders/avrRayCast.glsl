@@ -6,8 +6,8 @@ void avrCastRay()
   {
     discard; // the program was just built: the mapper draws this frame again
   }
-  Ray ray;
-  RayResult r = RayResult(vec4(0.0), 0.0, 0, 0, 0, false);
+  avrRay ray;
+  avrRayResult r = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
   if (makeRay(ray))
   {
     r = integrateRay(ray);

@@ -2,9 +2,9 @@
 // AVR_RIEMANN_STOCK selects VTK's placement (first sample one step in, every step full length),
 // else midpoint samples with a clipped last step.
 
-RayResult integrateRiemann(Ray ray)
+avrRayResult integrateRiemann(avrRay ray)
 {
-  RayResult result = RayResult(vec4(0.0), 0.0, 0, 0, 0, false); // Riemann has no estimate
+  avrRayResult result = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false); // Riemann has no estimate
   float h = avr_riemannStep;
   float stopT = avr_tolerance * AVR_TERMINATION_FRACTION;
   float T = 1.0;
@@ -33,7 +33,7 @@ RayResult integrateRiemann(Ray ray)
     float w = min(h, ray.T1 - a);
     float t = a + 0.5 * w;
 #endif
-    Sample s = evaluate(ray, t);
+    avrSample s = evaluate(ray, t);
     ++result.Evaluations;
     float transmit = exp(-s.Tau * w); // (1 - alpha)^(w / u), VTK's correction
     color += T * (1.0 - transmit) * s.Color;
@@ -45,7 +45,7 @@ RayResult integrateRiemann(Ray ray)
   return result;
 }
 
-RayResult integrateRay(Ray ray)
+avrRayResult integrateRay(avrRay ray)
 {
   return integrateRiemann(ray);
 }

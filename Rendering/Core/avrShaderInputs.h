@@ -1,0 +1,76 @@
+// What the GLSL integrator reads besides VTK's own textures and what it is compiled with: the
+// switches, the min-max block grid and breakpoints in VTK's table coordinates, and the uniforms.
+// Computed here once, VTK-free, for the compiled mapper and for the Python one (Module/Python).
+#ifndef avrShaderInputs_h
+#define avrShaderInputs_h
+
+#include "avrIntegrator.h"
+#include "avrModel.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace avr
+{
+/// The shader's breakpoint array (its binary search is written out for 64), one slot kept as
+/// the end marker.
+constexpr int ShaderBreakpointSlots = 64;
+constexpr int ShaderMaxBreakpoints = ShaderBreakpointSlots - 1;
+
+/// What chooses the GLSL that is compiled (everything else is a uniform).
+struct ShaderSwitches
+{
+  Method IntegrationMethod = Method::Coupled; // Riemann, Coupled or Decoupled
+  ErrorControl Control = ErrorControl::Budget;
+  RiemannPlacement Placement = RiemannPlacement::Midpoint;
+  bool Nearest = false;
+  bool ExactInterpolation = true;
+  bool EvaluationOutput = false;
+};
+
+/// The #define lines the GLSL files are compiled with.
+std::string ShaderDefines(const ShaderSwitches& switches);
+
+/// The GLSL declarations that go after VTK's //VTK::ComputeRayDirection::Dec: the defines,
+/// the constants header and the shader files, the method's integrator only.
+struct ShaderSources
+{
+  std::string Constants, Model, Riemann, Adaptive, RayCast;
+};
+std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSources& sources);
+
+/// The scene as the shader reads it. Table coordinates: VTK's tables span the data range.
+struct ShaderTables
+{
+  glm::ivec3 Dimensions{ 0 };     // points per axis
+  glm::ivec3 BlockCount{ 0 };
+  std::vector<float> Blocks;      // per block: min, max, slope bound, empty (1) or not (0)
+  std::vector<float> Breakpoints; // sorted, padded to ShaderBreakpointSlots
+  int BreakpointCount = 0;        // more than ShaderMaxBreakpoints: the shader cannot take them
+  float TexelMap[2] = { 0.0f, 0.0f };
+  double TauMax = 0.0;            // tau at AVR_ALPHA_MAX, per world length
+  double VoxelSize = 1.0;
+};
+
+/// \p range is the data range VTK's tables span; \p texelUnit the value GL normalises an
+/// integer texel by (255 for 8-bit unsigned, 127 for signed, 0 for other types: VTK 9 reads
+/// 8-bit texels as k / 256, and the shader corrects that).
+ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& transfer,
+  const double range[2], double texelUnit, double unitDistance);
+
+/// A uniform's name and value (a scalar, a vector of 2 or 3, or an array of floats).
+struct ShaderUniform
+{
+  std::string Name;
+  bool Integer = false;
+  std::vector<float> Values;
+};
+
+/// The values of the shader's uniforms but the block sampler's unit and the compiled mapper's
+/// frame token, for \p settings in world lengths.
+std::vector<ShaderUniform> ShaderUniforms(const Settings& settings, const ShaderTables& tables);
+} // namespace avr
+
+#endif
