@@ -9,8 +9,8 @@ avr_build=${AVR_BUILD_DIR:-$avr_root/build}
 
 # Debian 12: VTK 9.1 SDK and Python bindings, GLM, the build tools, and for the tests Xvfb with
 # Mesa's software OpenGL, and a real MRI head (mricron-data's ch2.nii.gz).
-avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-numpy
-  xvfb xauth libgl1-mesa-dri mricron-data)
+avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-numpy python3-matplotlib
+  xvfb xauth libgl1-mesa-dri mricron-data libosmesa6 python3-venv)
 avr_missing=()
 for p in "${avr_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || avr_missing+=("$p")

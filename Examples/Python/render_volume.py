@@ -1,20 +1,23 @@
-"""vtkAdaptiveVolumeMapper in a Python VTK pipeline: the MRI head to a PNG, offscreen.
+"""vtkAdaptiveVolumeMapper in a Python VTK pipeline: the MRI head to a PNG, offscreen. Runs on
+Debian's VTK with the compiled module (which needs an X server: the tests start Xvfb) and on
+VTK from PyPI with the pip package (OSMesa, no X server):
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/render_volume.py head.png
-
-Needs an X server on Debian's VTK 9.1 (Examples/run-demo.sh and the tests start Xvfb).
+    VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow python Examples/Python/render_volume.py head.png
 """
 import sys
 
 import vtk
-from adaptivevolume import vtkAdaptiveVolumeMapper, vtkAdaptiveVolumePresets
+
+import adaptivevolume
+from adaptivevolume import vtkAdaptiveVolumeMapper
 
 reader = vtk.vtkNIFTIImageReader()
 reader.SetFileName("/usr/share/mricron/templates/ch2.nii.gz")  # Debian's mricron-data
 
 prop = vtk.vtkVolumeProperty()
 prop.SetInterpolationTypeToLinear()
-vtkAdaptiveVolumePresets.Apply("MRIHead", prop, 0, 254)
+adaptivevolume.apply_preset("MRIHead", prop, 0, 254)
 
 mapper = vtkAdaptiveVolumeMapper()  # where vtkGPUVolumeRayCastMapper would be
 mapper.SetInputConnection(reader.GetOutputPort())
@@ -23,6 +26,7 @@ mapper.SetTolerance(0.005)  # per ray, in every channel
 volume = vtk.vtkVolume()
 volume.SetMapper(mapper)
 volume.SetProperty(prop)
+adaptivevolume.attach(volume)  # the Python variant's one extra line (no-op when compiled)
 renderer = vtk.vtkRenderer()
 renderer.AddVolume(volume)
 camera = renderer.GetActiveCamera()

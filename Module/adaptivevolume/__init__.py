@@ -1,8 +1,30 @@
 """Accurate volume rendering by adaptive numerical integration, for VTK.
 
-The compiled VTK module's classes, e.g.::
+One import for either VTK::
 
-    from adaptivevolume import vtkAdaptiveVolumeIntegrator, vtkMarschnerLobbSource
+    from adaptivevolume import vtkAdaptiveVolumeMapper
+
+gives the compiled VTK module's mapper where the module was built against the running VTK
+(e.g. Debian's VTK 9.1), and on VTK from PyPI (no C++ SDK) a Python class on top of
+vtkOpenGLGPUVolumeRayCastMapper with the same methods, defaults and GLSL. Both variants have:
+
+- attach(volume): the one extra line the Python variant needs, harmless on the compiled one;
+- integrate_image(image, property, camera, width, height, **settings): the CPU path;
+- capture_float(renderer, mapper=None): a render read back as 32-bit float;
+- compare(image, reference, tolerance, covered=None): the per-channel error;
+- marschner_lobb(size), apply_preset(name, property, low, high): the test data;
+- COMPILED: which variant this is.
 """
-from .AdaptiveVolumeData import *  # noqa: F401,F403
-from .AdaptiveVolumeRendering import *  # noqa: F401,F403
+import importlib.util
+
+from ._compare import compare  # noqa: F401
+
+if importlib.util.find_spec(__name__ + ".AdaptiveVolumeRendering") is not None:
+    from ._compiled_variant import *  # noqa: F401,F403
+    from ._compiled_variant import COMPILED, apply_preset, attach, capture_float  # noqa: F401
+    from ._compiled_variant import integrate_image, marschner_lobb  # noqa: F401
+else:
+    from ._python_variant import *  # noqa: F401,F403
+    from ._python_variant import COMPILED, apply_preset, attach, capture_float  # noqa: F401
+    from ._python_variant import integrate_image, marschner_lobb  # noqa: F401
+    from ._python_variant import vtkAdaptiveVolumeMapper  # noqa: F401

@@ -8,9 +8,14 @@ foreach (test IN ITEMS TestAdaptiveVolumeMapper TestIntegratorAPI)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 endforeach ()
 
-# The Python example runs as documented.
+# The Python examples run as documented (on VTK from PyPI too: run-pypi-tests.sh).
 add_test(NAME AdaptiveVolumePython-ExampleRenderVolume
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/render_volume.png")
 set_tests_properties(AdaptiveVolumePython-ExampleRenderVolume PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
+add_test(NAME AdaptiveVolumePython-ExampleFiveLines
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/five_lines.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(AdaptiveVolumePython-ExampleFiveLines PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")

@@ -1,65 +1,76 @@
-"""vtkAdaptiveVolumeMapper from Python, in a normal VTK pipeline.
+"""vtkAdaptiveVolumeMapper from Python, one script for either variant of the package: the
+compiled module on Debian's VTK (under Xvfb) and the Python class on VTK from PyPI (OSMesa,
+no X server).
 
-Renders the scene of the C++ TestAdaptiveVolumeMapperGeometry (Marschner-Lobb 64^3 with an
-opaque sphere half inside it) and compares it with that test's baseline image through
-vtkTesting; then checks, read back as float, that the coupled image agrees with the CPU
-reference of the same view. Arguments: the baseline directory and a temporary directory.
+Renders the scenes of the C++ tests TestAdaptiveVolumeMapperGeometry (Marschner-Lobb 64^3 with
+an opaque sphere half inside it) and TestAdaptiveVolumeMapperCameraInside against their
+baseline images; checks, read back as float, that the coupled image agrees with the CPU
+reference of the same view; and that VTK's shader template still has the tags the GLSL goes
+into. Arguments: the baseline directory and a temporary directory.
 """
 import os
 import sys
 import unittest
 
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+import numpy as np
+from vtkmodules.vtkCommonCore import VTK_OBJECT, vtkCommand, vtkVersion
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkCamera, vtkColorTransferFunction,
+                                         vtkPolyDataMapper, vtkRenderWindow, vtkRenderer,
+                                         vtkVolume, vtkVolumeProperty)
+from vtkmodules.vtkTestingRendering import vtkTesting
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
-from adaptivevolume import (
-    vtkAdaptiveVolumeFloatCapture,
-    vtkAdaptiveVolumeImageComparison,
-    vtkAdaptiveVolumeIntegrator,
-    vtkAdaptiveVolumeMapper,
-    vtkAdaptiveVolumePresets,
-    vtkMarschnerLobbSource,
-)
+import adaptivevolume
+from adaptivevolume import vtkAdaptiveVolumeMapper
 
-BASELINES, TEMPORARY = sys.argv[1], sys.argv[2]
-THRESHOLD = 0.15  # VTK 9.1's default for vtkRegressionTestImage
+BASELINES, TEMPORARY = (os.path.abspath(p) for p in sys.argv[1:3])
+THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
 FLOAT_AND_TABLE_FLOOR = 1e-3  # as the C++ tests (avrMapperTestScene.h)
+REFERENCE = 3  # IntegrationMethod of the CPU path's reference
+# What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
+# is still there.
+TAG_MARKERS = {
+    "//VTK::CustomUniforms::Dec": "uniform int avr_frame;",
+    "//VTK::ComputeRayDirection::Dec": "#define AVR_BREAKPOINT_SLOTS",
+    "//VTK::Shading::Impl": "avrCastRay();",
+}
 
 
-def geometry_scene(window):
+def geometry_scene(window, renderer):
     """The scene of TestAdaptiveVolumeMapperGeometry.cxx, step for step."""
-    source = vtkMarschnerLobbSource()
-    source.SetSize(64)
-    source.Update()
-    low, high = source.GetOutput().GetPointData().GetScalars().GetRange()
-    prop = vtk.vtkVolumeProperty()
+    data = adaptivevolume.marschner_lobb(64)
+    low, high = data.GetPointData().GetScalars().GetRange()
+    prop = vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
-    vtkAdaptiveVolumePresets.Apply("MarschnerLobbSmooth", prop, low, high)
+    adaptivevolume.apply_preset("MarschnerLobbSmooth", prop, low, high)
     prop.SetScalarOpacityUnitDistance(16.0)
     mapper = vtkAdaptiveVolumeMapper()
-    mapper.SetInputConnection(source.GetOutputPort())
-    volume = vtk.vtkVolume()
+    mapper.SetInputData(data)
+    volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
-    renderer = vtk.vtkRenderer()
+    adaptivevolume.attach(volume)
     renderer.SetBackground(0, 0, 0)
     renderer.AddVolume(volume)
 
-    sphere = vtk.vtkSphereSource()
+    sphere = vtkSphereSource()
     sphere.SetCenter(63.0, 31.5, 40.0)
     sphere.SetRadius(18.0)
     sphere.SetThetaResolution(48)
     sphere.SetPhiResolution(24)
-    sphere_mapper = vtk.vtkPolyDataMapper()
+    sphere_mapper = vtkPolyDataMapper()
     sphere_mapper.SetInputConnection(sphere.GetOutputPort())
-    actor = vtk.vtkActor()
+    actor = vtkActor()
     actor.SetMapper(sphere_mapper)
     actor.GetProperty().SetColor(0.9, 0.3, 0.2)
     renderer.AddActor(actor)
 
     window.SetSize(200, 200)
-    window.SetMultiSamples(0)
-    window.AddRenderer(renderer)
     camera = renderer.GetActiveCamera()
     camera.SetParallelProjection(False)
     renderer.ResetCamera()
@@ -68,53 +79,192 @@ def geometry_scene(window):
     camera.OrthogonalizeViewUp()
     renderer.ResetCamera()
     renderer.ResetCameraClippingRange()
-    return source, prop, mapper, renderer
+    return data, prop, mapper, volume, actor
+
+
+def regression(window, name):
+    testing = vtkTesting()
+    for argument in ("-V", os.path.join(BASELINES, name + ".png"), "-T", TEMPORARY):
+        testing.AddArgument(argument)
+    testing.SetRenderWindow(window)
+    return testing.RegressionTest(THRESHOLD)
 
 
 class TestAdaptiveVolumeMapper(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.window = vtk.vtkRenderWindow()
-        cls.source, cls.prop, cls.mapper, cls.renderer = geometry_scene(cls.window)
+        cls.window = vtkRenderWindow()
+        cls.window.SetMultiSamples(0)
+        cls.renderer = vtkRenderer()
+        cls.window.AddRenderer(cls.renderer)
+        cls.data, cls.prop, cls.mapper, cls.volume, cls.actor = geometry_scene(
+            cls.window, cls.renderer)
+        print("VTK %s, %s variant, window %s" % (
+            vtkVersion.GetVTKVersion(), "compiled" if adaptivevolume.COMPILED else "Python",
+            cls.window.GetClassName()))
 
-    def test_1_baseline(self):
+    def test_0_window(self):
+        if adaptivevolume.COMPILED:
+            return  # Debian's VTK 9.1 renders through X (Xvfb)
+        self.assertEqual(self.window.GetClassName(), "vtkOSOpenGLRenderWindow")
         self.window.Render()
-        testing = vtk.vtkTesting()
-        for argument in ("-V", os.path.join(BASELINES, "TestAdaptiveVolumeMapperGeometry.png"),
-                         "-T", TEMPORARY):
-            testing.AddArgument(argument)
-        testing.SetRenderWindow(self.window)
-        self.assertEqual(testing.RegressionTest(THRESHOLD), vtk.vtkTesting.PASSED)
+        with open("/proc/self/maps") as maps:
+            libraries = maps.read()
+        self.assertIn("libOSMesa", libraries)
+        for other in ("libEGL", "libGLX"):
+            self.assertNotIn(other, libraries)
 
-    def test_2_agreement(self):
+    def test_1_defaults(self):
+        m = self.mapper
+        self.assertEqual(m.GetIntegrationMethodAsString(), "Coupled")
+        self.assertEqual(m.GetErrorControlAsString(), "Budget")
+        self.assertEqual((m.GetTolerance(), m.GetInitialStep(), m.GetMinStep(), m.GetMaxStep(),
+                          m.GetRiemannStep(), m.GetMaxStepsPerRay()),
+                         (0.005, 0.5, 0.1, 2.0, 0.5, 1000000))
+        self.assertEqual(m.GetExactInterpolation(), 1)
+        self.assertEqual(vtkAdaptiveVolumeMapper.GetMaxBreakpoints(), 63)
+
+    def test_2_tags(self):
+        """VTK's template still has the tags the GLSL goes into (the composed source shows
+        what the mapper put at each)."""
+        sources = []
+
+        @calldata_type(VTK_OBJECT)
+        def grab(caller, event, program):
+            sources.append(program.GetFragmentShader().GetSource())
+
+        tag = self.mapper.AddObserver(vtkCommand.UpdateShaderEvent, grab)
+        self.window.Render()  # a program (re)built fires no UpdateShaderEvent: render twice
+        self.window.Render()
+        self.mapper.RemoveObserver(tag)
+        self.assertTrue(sources, "VTK %s built no ray-caster program with the adaptive GLSL: "
+                        "check that its fragment shader template still has %s" % (
+                            vtkVersion.GetVTKVersion(), ", ".join(TAG_MARKERS)))
+        for name, marker in TAG_MARKERS.items():
+            self.assertIn(marker, sources[-1],
+                          "VTK %s's ray-caster fragment shader has no %s: the adaptive GLSL "
+                          "cannot be installed" % (vtkVersion.GetVTKVersion(), name))
+
+    def test_3_baselines(self):
+        self.window.Render()
+        self.assertEqual(regression(self.window, "TestAdaptiveVolumeMapperGeometry"),
+                         vtkTesting.PASSED)
+        # TestAdaptiveVolumeMapperCameraInside: no sphere, opacity per 32 voxels, inside.
+        camera = self.renderer.GetActiveCamera()
+        saved = (camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp(),
+                 camera.GetViewAngle())
+        self.actor.VisibilityOff()
+        self.prop.SetScalarOpacityUnitDistance(32.0)
+        camera.SetPosition(20.0, 12.0, 16.0)
+        camera.SetFocalPoint(50.0, 45.0, 40.0)
+        camera.SetViewUp(0.0, 0.0, 1.0)
+        camera.SetViewAngle(70.0)
+        camera.SetClippingRange(0.5, 200.0)
+        self.window.Render()
+        result = regression(self.window, "TestAdaptiveVolumeMapperCameraInside")
+        self.prop.SetScalarOpacityUnitDistance(16.0)
+        camera.SetPosition(saved[0])
+        camera.SetFocalPoint(saved[1])
+        camera.SetViewUp(saved[2])
+        camera.SetViewAngle(saved[3])
+        self.renderer.ResetCameraClippingRange()
+        self.actor.VisibilityOn()
+        self.assertEqual(result, vtkTesting.PASSED)
+
+    def test_4_agreement(self):
         # Without the sphere, which the CPU path does not see.
-        actors = self.renderer.GetActors()
-        actors.InitTraversal()
-        actor = actors.GetNextActor()
-        actor.VisibilityOff()
-        capture = vtkAdaptiveVolumeFloatCapture()
-        capture.SetRenderer(self.renderer)
-        reference = vtkAdaptiveVolumeIntegrator()
-        reference.SetInputConnection(self.source.GetOutputPort())
-        reference.SetVolumeProperty(self.prop)
-        reference.SetCamera(self.renderer.GetActiveCamera())
-        reference.SetOutputSize(*self.window.GetSize())
-        reference.SetIntegrationMethodToReference()
-        reference.Update()
-        comparison = vtkAdaptiveVolumeImageComparison()
+        self.actor.VisibilityOff()
+        width, height = self.window.GetSize()
+        reference, counted, _ = adaptivevolume.integrate_image(
+            self.data, self.prop, self.renderer.GetActiveCamera(), width, height,
+            IntegrationMethod=REFERENCE)
+        covered = counted > 0
         for eps in (0.01, 0.001):
             self.mapper.SetTolerance(eps)
-            image = capture.Capture()
-            self.assertIsNotNone(image)
-            self.assertEqual(vtk_to_numpy(image.GetPointData().GetArray("RGBA")).shape,
-                             (200 * 200, 4))
-            self.assertTrue(comparison.Compare(image, reference.GetOutput(),
-                                               eps + FLOAT_AND_TABLE_FLOOR))
-            within = [1.0 - comparison.GetFractionAbove(c) for c in range(4)]
-            print("eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%"
-                  % ((eps, FLOAT_AND_TABLE_FLOOR) + tuple(100 * w for w in within)))
+            image, evaluations, truncated = adaptivevolume.capture_float(self.renderer,
+                                                                         self.mapper)
+            self.assertEqual(image.shape, (width * height, 4))
+            result = adaptivevolume.compare(image, reference, eps + FLOAT_AND_TABLE_FLOOR,
+                                            covered)
+            within = [1.0 - a for a in result["above"]]
+            cpu, cpu_evaluations, _ = adaptivevolume.integrate_image(
+                self.data, self.prop, self.renderer.GetActiveCamera(), width, height,
+                Tolerance=eps)
+            print("eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%; evaluations "
+                  "per ray GPU %.1f, CPU %.1f; truncated %d" % (
+                      (eps, FLOAT_AND_TABLE_FLOOR) + tuple(100 * w for w in within)
+                      + (evaluations[covered].mean(), cpu_evaluations[covered].mean(),
+                         truncated)))
             self.assertGreaterEqual(min(within), 0.99)
-        actor.VisibilityOn()
+            self.assertEqual(truncated, 0)
+            self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
+                                - 1.0), 0.1)
+        self.mapper.SetTolerance(0.005)
+        self.actor.VisibilityOn()
+
+    def test_5_uniforms_and_fallback(self):
+        """A tolerance is a uniform: a new image from the same program. A blend mode the
+        integrator does not model falls back to the stock ray caster, and back."""
+        handles = []
+
+        @calldata_type(VTK_OBJECT)
+        def grab(caller, event, program):
+            handles.append(program.GetHandle())
+
+        tag = self.mapper.AddObserver(vtkCommand.UpdateShaderEvent, grab)
+        self.window.Render()
+        self.window.Render()
+        before, _, _ = adaptivevolume.capture_float(self.renderer)
+        self.mapper.SetTolerance(0.05)
+        self.window.Render()
+        after, _, _ = adaptivevolume.capture_float(self.renderer)
+        self.mapper.RemoveObserver(tag)
+        self.mapper.SetTolerance(0.005)
+        self.assertEqual(len(set(handles)), 1, "a uniform change rebuilt the shader")
+        self.assertGreater(np.abs(before - after).max(), 1e-4)
+
+        self.mapper.SetBlendModeToMaximumIntensity()
+        self.window.Render()
+        self.assertEqual(self.mapper.GetFallbackReason(), "a blend mode other than composite")
+        self.mapper.SetBlendModeToComposite()
+        self.window.Render()
+        self.assertEqual(self.mapper.GetFallbackReason(), "")
+        again, _, _ = adaptivevolume.capture_float(self.renderer)
+        self.assertLess(np.abs(again - before).max(), 1e-6)
+
+    def test_6_cpu_closed_form(self):
+        """The CPU path on a constant slab, seen along x: every method gives
+        alpha = 1 - (1 - a)^(L / u) and colour C * alpha."""
+        image = vtkImageData()
+        image.SetDimensions(8, 8, 8)
+        image.GetPointData().SetScalars(numpy_to_vtk(np.full(512, 0.5), deep=True))
+        prop = vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        opacity, color = vtkPiecewiseFunction(), vtkColorTransferFunction()
+        opacity.AddPoint(0.0, 0.5)
+        opacity.AddPoint(1.0, 0.5)
+        color.AddRGBPoint(0.0, 1.0, 0.5, 0.25)
+        color.AddRGBPoint(1.0, 1.0, 0.5, 0.25)
+        prop.SetScalarOpacity(opacity)
+        prop.SetColor(color)
+        prop.SetScalarOpacityUnitDistance(2.0)
+        camera = vtkCamera()
+        camera.SetPosition(-10.0, 3.5, 3.5)
+        camera.SetFocalPoint(3.5, 3.5, 3.5)
+        camera.SetViewUp(0.0, 0.0, 1.0)
+        camera.ParallelProjectionOn()
+        camera.SetParallelScale(2.0)
+        camera.SetClippingRange(1.0, 30.0)
+        alpha = 1.0 - 0.5 ** (7.0 / 2.0)
+        expected = np.array([1.0, 0.5, 0.25, 1.0]) * alpha
+        for method in (0, 1, 2, REFERENCE):  # Riemann, Coupled, Decoupled, Reference
+            rgba, evaluations, truncated = adaptivevolume.integrate_image(
+                image, prop, camera, 16, 16, IntegrationMethod=method)
+            self.assertTrue((evaluations > 0).all(), method)
+            self.assertEqual(truncated, 0)
+            self.assertLess(np.abs(rgba - expected).max(), 1e-6, method)
+        with self.assertRaises(ValueError):
+            adaptivevolume.integrate_image(image, prop, camera, 16, 16, MinStep=5.0)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,328 @@
+// adaptivevolume._core: the VTK-free numerical core for Python, for the users of PyPI's VTK
+// (which ships no C++ SDK to build the VTK module against). Numpy arrays in and out; the
+// Python package (Module/adaptivevolume) reads VTK's objects into them.
+#include "avrConstants.h"
+#include "avrImage.h"
+#include "avrIntegrator.h"
+#include "avrMarschnerLobb.h"
+#include "avrModel.h"
+#include "avrPresets.h"
+#include "avrShaderInputs.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace
+{
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+glm::dvec3 Vec3(const std::vector<double>& v, const char* what)
+{
+  if (v.size() != 3)
+  {
+    throw std::invalid_argument(std::string(what) + " needs 3 values");
+  }
+  return { v[0], v[1], v[2] };
+}
+
+// Scalars in VTK's point order (x fastest), as numpy's (nz, ny, nx).
+avr::Volume MakeVolume(Doubles scalars, const std::vector<double>& origin,
+  const std::vector<double>& spacing, bool nearest)
+{
+  if (scalars.ndim() != 3)
+  {
+    throw std::invalid_argument("scalars must be a 3D array (nz, ny, nx)");
+  }
+  const glm::ivec3 dims(static_cast<int>(scalars.shape(2)), static_cast<int>(scalars.shape(1)),
+    static_cast<int>(scalars.shape(0)));
+  std::vector<double> values(scalars.data(), scalars.data() + scalars.size());
+  avr::Volume volume;
+  std::string error;
+  if (!volume.Set(dims, Vec3(origin, "origin"), Vec3(spacing, "spacing"), std::move(values),
+        nearest, &error))
+  {
+    throw std::invalid_argument(error);
+  }
+  return volume;
+}
+
+// Nodes as rows (x, value...) of an (n, 2) opacity or (n, 4) colour array.
+std::vector<avr::TransferFunction::Node> Nodes(Doubles nodes, int columns, const char* what)
+{
+  if (nodes.ndim() != 2 || nodes.shape(1) != columns)
+  {
+    throw std::invalid_argument(std::string(what) + " must be an (n, " +
+      std::to_string(columns) + ") array");
+  }
+  std::vector<avr::TransferFunction::Node> out;
+  for (py::ssize_t i = 0; i < nodes.shape(0); ++i)
+  {
+    glm::dvec3 value(nodes.at(i, 1));
+    if (columns == 4)
+    {
+      value = { nodes.at(i, 1), nodes.at(i, 2), nodes.at(i, 3) };
+    }
+    out.push_back({ nodes.at(i, 0), value });
+  }
+  return out;
+}
+
+avr::TransferFunction MakeTransfer(Doubles opacity, bool clampOpacity, Doubles color,
+  bool clampColor, double unitDistance)
+{
+  avr::TransferFunction transfer;
+  std::string error;
+  if (!transfer.Set(Nodes(opacity, 2, "opacity"), clampOpacity, Nodes(color, 4, "color"),
+        clampColor, unitDistance, &error))
+  {
+    throw std::invalid_argument(error);
+  }
+  return transfer;
+}
+
+// The settings in voxel units, as the VTK classes take them, to the core's world lengths.
+avr::Settings MakeSettings(const py::dict& d, double voxel)
+{
+  avr::Settings s;
+  auto get = [&d](const char* key, auto& value) {
+    if (d.contains(key))
+    {
+      value = d[key].cast<std::remove_reference_t<decltype(value)>>();
+    }
+  };
+  int method = static_cast<int>(s.IntegrationMethod), control = static_cast<int>(s.Control),
+      placement = static_cast<int>(s.Placement);
+  get("IntegrationMethod", method);
+  get("ErrorControl", control);
+  get("RiemannPlacement", placement);
+  s.IntegrationMethod = static_cast<avr::Method>(method);
+  s.Control = static_cast<avr::ErrorControl>(control);
+  s.Placement = static_cast<avr::RiemannPlacement>(placement);
+  get("Tolerance", s.Tolerance);
+  get("InitialStep", s.InitialStep);
+  get("MinStep", s.MinStep);
+  get("MaxStep", s.MaxStep);
+  get("RiemannStep", s.RiemannStep);
+  get("ReferenceTolerance", s.ReferenceTolerance);
+  get("MaxStepsPerRay", s.MaxStepsPerRay);
+  s.InitialStep *= voxel;
+  s.MinStep *= voxel;
+  s.MaxStep *= voxel;
+  s.RiemannStep *= voxel;
+  return s;
+}
+
+// What the shader needs of one volume and its transfer functions, kept between frames.
+struct ShaderScene
+{
+  avr::ShaderTables Tables;
+};
+} // namespace
+
+PYBIND11_MODULE(_core, m)
+{
+  m.doc() = "The VTK-free core of adaptivevolume: integration, shader inputs, test data.";
+
+  m.def("defaults", [] {
+    const avr::Settings s;
+    py::dict d;
+    d["IntegrationMethod"] = static_cast<int>(s.IntegrationMethod);
+    d["ErrorControl"] = static_cast<int>(s.Control);
+    d["RiemannPlacement"] = static_cast<int>(s.Placement);
+    d["Tolerance"] = s.Tolerance;
+    d["InitialStep"] = s.InitialStep;
+    d["MinStep"] = s.MinStep;
+    d["MaxStep"] = s.MaxStep;
+    d["RiemannStep"] = s.RiemannStep;
+    d["ReferenceTolerance"] = s.ReferenceTolerance;
+    d["MaxStepsPerRay"] = s.MaxStepsPerRay;
+    return d;
+  }, "The integrators' defaults (lengths in voxel units), as the VTK classes have them.");
+  m.def("method_name", [](int v) { return avr::MethodName(static_cast<avr::Method>(v)); });
+  m.def("error_control_name",
+    [](int v) { return avr::ErrorControlName(static_cast<avr::ErrorControl>(v)); });
+  m.def("placement_name",
+    [](int v) { return avr::PlacementName(static_cast<avr::RiemannPlacement>(v)); });
+  m.def("validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
+    "Empty when the settings are usable, else what is wrong with them.");
+  m.attr("ALPHA_MAX") = AVR_ALPHA_MAX;
+  m.attr("MAX_BREAKPOINTS") = avr::ShaderMaxBreakpoints;
+
+  m.def("integrate_image",
+    [](Doubles scalars, const std::vector<double>& origin, const std::vector<double>& spacing,
+      bool nearest, Doubles opacity, bool clampOpacity, Doubles color, bool clampColor,
+      double unitDistance, Doubles ndcToWorld, int width, int height, const py::dict& settings) {
+      if (width < 1 || height < 1)
+      {
+        throw std::invalid_argument("the image must be at least 1 x 1");
+      }
+      if (ndcToWorld.ndim() != 2 || ndcToWorld.shape(0) != 4 || ndcToWorld.shape(1) != 4)
+      {
+        throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
+      }
+      const avr::Volume field = MakeVolume(scalars, origin, spacing, nearest);
+      const avr::TransferFunction transfer =
+        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance);
+      const avr::Settings s = MakeSettings(settings, field.GetVoxelSize());
+      const std::string invalid = avr::Validate(s);
+      if (!invalid.empty())
+      {
+        throw std::invalid_argument("Invalid settings: " + invalid);
+      }
+      avr::ImageRays rays;
+      rays.Width = width;
+      rays.Height = height;
+      for (int r = 0; r < 4; ++r)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          rays.NdcToWorld[c][r] = ndcToWorld.at(r, c); // numpy rows, GLM columns
+        }
+      }
+      py::array_t<float> rgba({ height, width, 4 });
+      py::array_t<int> evaluations({ height, width });
+      float* colorOut = rgba.mutable_data();
+      int* countOut = evaluations.mutable_data();
+      const avr::Scene scene{ &field, &transfer };
+      std::atomic<int> nextRow(0);
+      std::atomic<long long> truncated(0);
+      {
+        py::gil_scoped_release release;
+        auto work = [&] {
+          for (int row; (row = nextRow++) < height;)
+          {
+            truncated += avr::IntegrateRow(scene, s, rays, row, colorOut, countOut).TruncatedRays;
+          }
+        };
+        std::vector<std::thread> threads(std::max(1u, std::thread::hardware_concurrency()) - 1);
+        for (std::thread& t : threads)
+        {
+          t = std::thread(work);
+        }
+        work();
+        for (std::thread& t : threads)
+        {
+          t.join();
+        }
+      }
+      return py::make_tuple(rgba, evaluations, truncated.load());
+    },
+    py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
+    py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
+    py::arg("unit_distance"), py::arg("ndc_to_world"), py::arg("width"), py::arg("height"),
+    py::arg("settings"),
+    "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
+    "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated rays).");
+
+  py::class_<ShaderScene>(m, "ShaderScene",
+    "The block grid, breakpoints and texel mapping the GLSL integrator reads.")
+    .def(py::init([](Doubles scalars, const std::vector<double>& origin,
+                    const std::vector<double>& spacing, bool nearest, Doubles opacity,
+                    bool clampOpacity, Doubles color, bool clampColor, double unitDistance,
+                    const std::vector<double>& range, double texelUnit) {
+      const avr::Volume field = MakeVolume(scalars, origin, spacing, nearest);
+      const avr::TransferFunction transfer =
+        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance);
+      if (range.size() != 2)
+      {
+        throw std::invalid_argument("range needs 2 values");
+      }
+      ShaderScene scene;
+      scene.Tables = avr::MakeShaderTables(field, transfer, range.data(), texelUnit, unitDistance);
+      return scene;
+    }))
+    .def_property_readonly("block_count",
+      [](const ShaderScene& s) {
+        const glm::ivec3& b = s.Tables.BlockCount;
+        return py::make_tuple(b.x, b.y, b.z);
+      })
+    .def_property_readonly("blocks",
+      [](const ShaderScene& s) {
+        const glm::ivec3& b = s.Tables.BlockCount;
+        py::array_t<float> out({ b.z, b.y, b.x, 4 });
+        std::copy(s.Tables.Blocks.begin(), s.Tables.Blocks.end(), out.mutable_data());
+        return out;
+      })
+    .def_property_readonly("breakpoint_count", [](const ShaderScene& s) { return s.Tables.BreakpointCount; })
+    .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
+    .def("uniforms",
+      [](const ShaderScene& s, const py::dict& settings) {
+        py::list out;
+        for (const avr::ShaderUniform& u :
+          avr::ShaderUniforms(MakeSettings(settings, s.Tables.VoxelSize), s.Tables))
+        {
+          out.append(py::make_tuple(u.Name, u.Integer, u.Values));
+        }
+        return out;
+      },
+      "(name, integer, values) of the shader's uniforms for settings in voxel units.");
+
+  m.def("shader_declarations",
+    [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,
+      const py::dict& sources) {
+      avr::ShaderSwitches s;
+      s.IntegrationMethod = static_cast<avr::Method>(method);
+      s.Control = static_cast<avr::ErrorControl>(control);
+      s.Placement = static_cast<avr::RiemannPlacement>(placement);
+      s.Nearest = nearest;
+      s.ExactInterpolation = exact;
+      s.EvaluationOutput = evaluations;
+      auto text = [&sources](const char* key) { return sources[key].cast<std::string>(); };
+      return avr::ShaderDeclarations(s,
+        { text("constants"), text("model"), text("riemann"), text("adaptive"), text("raycast") });
+    },
+    "The GLSL declarations for these switches from the shader files' texts.");
+
+  m.def("marschner_lobb",
+    [](int size, double frequency, double alpha) {
+      if (size < 2)
+      {
+        throw std::invalid_argument("size must be at least 2");
+      }
+      py::array_t<float> out({ size, size, size });
+      float* v = out.mutable_data();
+      for (int k = 0; k < size; ++k)
+      {
+        for (int j = 0; j < size; ++j)
+        {
+          for (int i = 0; i < size; ++i)
+          {
+            *v++ = static_cast<float>(avr::MarschnerLobb(-1.0 + 2.0 * i / (size - 1),
+              -1.0 + 2.0 * j / (size - 1), -1.0 + 2.0 * k / (size - 1), frequency, alpha));
+          }
+        }
+      }
+      return out;
+    },
+    py::arg("size"), py::arg("frequency") = 6.0, py::arg("alpha") = 0.25,
+    "The Marschner-Lobb signal on size^3 points over [-1, 1]^3, as vtkMarschnerLobbSource.");
+
+  m.def("presets", [] {
+    py::list out;
+    for (const avr::Preset& p : avr::GetPresets())
+    {
+      py::list opacity, color;
+      for (const avr::OpacityNode& n : p.Opacity)
+      {
+        opacity.append(py::make_tuple(n.X, n.Alpha));
+      }
+      for (const avr::ColorNode& n : p.Color)
+      {
+        color.append(py::make_tuple(n.X, n.R, n.G, n.B));
+      }
+      out.append(py::dict(py::arg("name") = p.Name, py::arg("description") = p.Description,
+        py::arg("opacity") = opacity, py::arg("color") = color,
+        py::arg("unit_distance") = avr::PresetUnitDistance));
+    }
+    return out;
+  }, "The named transfer-function presets over [0, 1], as vtkAdaptiveVolumePresets has them.");
+}

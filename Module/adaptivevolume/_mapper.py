@@ -1,0 +1,332 @@
+"""vtkAdaptiveVolumeMapper for VTK from PyPI: a Python class on top of
+vtkOpenGLGPUVolumeRayCastMapper with the compiled mapper's methods, defaults and GLSL.
+
+VTK calls no Python override from C++, so the class works through the mapper's render events,
+and it needs to be told its volume once (VTK does not tell a mapper which volume it draws)::
+
+    adaptivevolume.attach(volume)   # after volume.SetMapper(mapper)
+
+What differs from the compiled class: a single-slice input falls back to the stock ray caster
+(the compiled mapper hands VTK a two-point slab through a protected member), and invalid
+settings are reported and the last valid ones kept.
+"""
+import os
+import weakref
+
+import numpy as np
+from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkOutputWindow
+from vtkmodules.vtkRenderingCore import vtkRenderer
+from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+
+from . import _core, _scene
+
+SHADER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shaders")
+SHADER_FILES = {"constants": "avrConstants.h", "model": "avrModel.glsl",
+                "riemann": "avrRiemann.glsl", "adaptive": "avrAdaptive.glsl",
+                "raycast": "avrRayCast.glsl"}
+# VTK's template tags the GLSL relies on: custom uniforms are declared at the first (this class
+# declares them there itself, because VTK would declare a sampler as an int), the integrator's
+# functions after computeRayDirection() at the second, the integration replaces the per-sample
+# compositing inside the marching loop at the third.
+CUSTOM_UNIFORMS_TAG = "//VTK::CustomUniforms::Dec"
+DECLARATION_TAG = "//VTK::ComputeRayDirection::Dec"
+IMPLEMENTATION_TAG = "//VTK::Shading::Impl"
+REQUIRED_TAGS = (CUSTOM_UNIFORMS_TAG, DECLARATION_TAG, IMPLEMENTATION_TAG)
+# The compiled mapper's frame token (avrRayCast.glsl): uniforms set with the program agree.
+FRAME_UNIFORMS = ("avr_frame", "avr_uniformsFrame")
+BLOCK_SAMPLER = "avr_blocks"
+
+_DEFAULTS = _core.defaults()
+# Name, type, lowest and highest value (enumerations are clamped, as vtkSetClampMacro does).
+_ENUMS = {"IntegrationMethod": (0, 2), "ErrorControl": (0, 1), "RiemannPlacement": (0, 1)}
+_UNIFORM_SETTINGS = ("Tolerance", "InitialStep", "MinStep", "MaxStep", "RiemannStep",
+                     "MaxStepsPerRay")
+
+
+def _shader_sources():
+    sources = {}
+    for key, name in SHADER_FILES.items():
+        with open(os.path.join(SHADER_DIR, name)) as f:
+            sources[key] = f.read()
+    return sources
+
+
+def _message(kind, mapper, text):
+    vtkOutputWindow.GetInstance().DisplayText(
+        "%s: In vtkAdaptiveVolumeMapper (Python) %#x:\n%s\n" % (kind, id(mapper), text))
+
+
+class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
+    """The adaptive GPU mapper: see the compiled class's documentation (README)."""
+
+    RIEMANN, COUPLED, DECOUPLED = 0, 1, 2
+    BUDGET, PAPER = 0, 1
+    MIDPOINT, STOCK = 0, 1
+
+    def __init__(self):
+        super().__init__()
+        self._settings = {name: _DEFAULTS[name] for name in tuple(_ENUMS) + _UNIFORM_SETTINGS}
+        self._valid = dict(self._settings)
+        self._exact = True
+        self._evaluations = False
+        self._volume = None
+        self._fallback = ""
+        self._scene = None
+        self._scene_key = None
+        self._blocks = vtkTextureObject()
+        self._blocks_window = None
+        self._installed = None  # (volume id, declarations) of what is on the shader property
+        self._sources = _shader_sources()
+        # The shader's table correction is undone by tau: the distance must stay fixed.
+        self.AutoAdjustSampleDistancesOff()
+        self.LockSampleDistanceToInputSpacingOff()
+        self.AddObserver(vtkCommand.VolumeMapperRenderStartEvent, self._render_start)
+        self.AddObserver(vtkCommand.VolumeMapperRenderEndEvent, self._render_end)
+
+    # --- the compiled class's API ----------------------------------------------------------
+
+    @staticmethod
+    def GetMaxBreakpoints():
+        return _core.MAX_BREAKPOINTS
+
+    def GetIntegrationMethodAsString(self):
+        return _core.method_name(self._settings["IntegrationMethod"])
+
+    def GetErrorControlAsString(self):
+        return _core.error_control_name(self._settings["ErrorControl"])
+
+    def GetFallbackReason(self):
+        return self._fallback
+
+    def SetExactInterpolation(self, on):
+        self._exact = bool(on)
+
+    def GetExactInterpolation(self):
+        return int(self._exact)
+
+    def ExactInterpolationOn(self):
+        self._exact = True
+
+    def ExactInterpolationOff(self):
+        self._exact = False
+
+    def SetEvaluationOutput(self, on):
+        self._evaluations = bool(on)
+
+    def GetEvaluationOutput(self):
+        return int(self._evaluations)
+
+    def EvaluationOutputOn(self):
+        self._evaluations = True
+
+    def EvaluationOutputOff(self):
+        self._evaluations = False
+
+    def SetIntegrationMethodToRiemann(self):
+        self.SetIntegrationMethod(self.RIEMANN)
+
+    def SetIntegrationMethodToCoupled(self):
+        self.SetIntegrationMethod(self.COUPLED)
+
+    def SetIntegrationMethodToDecoupled(self):
+        self.SetIntegrationMethod(self.DECOUPLED)
+
+    def SetErrorControlToBudget(self):
+        self.SetErrorControl(self.BUDGET)
+
+    def SetErrorControlToPaper(self):
+        self.SetErrorControl(self.PAPER)
+
+    def SetRiemannPlacementToMidpoint(self):
+        self.SetRiemannPlacement(self.MIDPOINT)
+
+    def SetRiemannPlacementToStock(self):
+        self.SetRiemannPlacement(self.STOCK)
+
+    def attach(self, volume):
+        """Tells the mapper the volume it draws (adaptivevolume.attach does it)."""
+        self._volume = weakref.ref(volume)
+
+    # --- one frame -------------------------------------------------------------------------
+
+    def _fallback_reason(self, volume, image):
+        """What the integrator does not model, as the compiled mapper says it."""
+        prop = volume.GetProperty()
+        scalars = image.GetPointData().GetScalars() if image is not None else None
+        if image is None or not image.IsA("vtkImageData"):
+            return "input that is not image data"
+        if self.GetBlendMode() != self.COMPOSITE_BLEND:
+            return "a blend mode other than composite"
+        if scalars is None or scalars.GetNumberOfComponents() != 1:
+            return "input that is not one component of point scalars"
+        if prop.GetShade(0):
+            return "shading"
+        if prop.GetTransferFunctionMode() == prop.TF_2D:
+            return "a 2D transfer function"
+        if prop.HasGradientOpacity(0):
+            return "gradient opacity"
+        if self.GetCropping():
+            return "cropping"
+        if self.GetMaskInput() is not None:
+            return "a mask"
+        direction = image.GetDirectionMatrix()
+        if direction is not None and not direction.IsIdentity():
+            return "oriented image data"
+        if min(image.GetDimensions()) < 2:
+            return "a single-slice input in the Python variant"
+        return ""
+
+    def _render_stock(self, volume, reason):
+        if reason != self._fallback:
+            _message("Warning", self, "This integrator does not model %s: rendering with the "
+                     "stock ray caster at RiemannStep." % reason)
+        self._fallback = reason
+        self._remove_shader(volume)
+        image = self.GetInput()
+        if image is not None and image.IsA("vtkImageData"):
+            self.SetSampleDistance(self._settings["RiemannStep"] * min(image.GetSpacing()))
+
+    def _remove_shader(self, volume):
+        if self._installed and self._installed[0] == id(volume):
+            shader = volume.GetShaderProperty()
+            for tag in REQUIRED_TAGS:
+                shader.ClearFragmentShaderReplacement(tag, True)
+            self._installed = None
+
+    def _window(self, volume):
+        for i in range(volume.GetNumberOfConsumers()):
+            consumer = volume.GetConsumer(i)
+            if isinstance(consumer, vtkRenderer) and consumer.GetRenderWindow() is not None:
+                return consumer.GetRenderWindow()
+        return None
+
+    def _update_scene(self, volume, image, window):
+        """The core's shader tables, rebuilt when the input or the property change."""
+        prop = volume.GetProperty()
+        nearest = prop.GetInterpolationType() == 0  # VTK_NEAREST_INTERPOLATION
+        key = (id(image), image.GetMTime(), id(prop), prop.GetMTime(), nearest)
+        if key != self._scene_key:
+            values, origin, spacing, value_range, texel_unit = _scene.read_field(image)
+            opacity, clamp_opacity, color, clamp_color, unit = _scene.read_transfer(prop)
+            self._scene = _core.ShaderScene(values, origin, spacing, nearest, opacity,
+                                            clamp_opacity, color, clamp_color, unit,
+                                            value_range, texel_unit)
+            self._scene_key = key
+            self._blocks_window = None
+        if self._blocks_window is not window:
+            nx, ny, nz = self._scene.block_count
+            self._blocks.SetContext(window)
+            for wrap in (self._blocks.SetWrapS, self._blocks.SetWrapT, self._blocks.SetWrapR):
+                wrap(vtkTextureObject.ClampToEdge)
+            blocks = np.ascontiguousarray(self._scene.blocks)
+            if not self._blocks.Create3DFromRaw(nx, ny, nz, 4, VTK_FLOAT, blocks):
+                raise ValueError("Could not create the %d x %d x %d min-max block texture."
+                                 % (nx, ny, nz))
+            self._blocks_window = window
+
+    def _install_shader(self, volume):
+        s = self._settings
+        nearest = volume.GetProperty().GetInterpolationType() == 0
+        declarations = _core.shader_declarations(
+            s["IntegrationMethod"], s["ErrorControl"], s["RiemannPlacement"], nearest,
+            self._exact, self._evaluations, self._sources)
+        uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
+        # VTK's declarations of the custom uniforms, less those the GLSL declares itself.
+        ours = {name for name, _, _ in self._scene.uniforms(self._valid)}
+        ours |= {BLOCK_SAMPLER, FRAME_UNIFORMS[1]}
+        custom = "".join(line + "\n" for line in uniforms.GetDeclarations().splitlines()
+                         if line.split()[-1].split("[")[0].rstrip(";") not in ours)
+        installed = (id(volume), declarations, custom)
+        if self._installed == installed:
+            return  # unchanged: no rebuild
+        if self._installed and self._installed[0] != id(volume):
+            self._installed = None
+        shader = volume.GetShaderProperty()
+        shader.AddFragmentShaderReplacement(CUSTOM_UNIFORMS_TAG, True, custom, False)
+        shader.AddFragmentShaderReplacement(DECLARATION_TAG, True,
+                                            DECLARATION_TAG + declarations, False)
+        shader.AddFragmentShaderReplacement(IMPLEMENTATION_TAG, True, "avrCastRay();\n", False)
+        self._installed = installed
+
+    def _set_uniforms(self, volume):
+        uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
+        for name, integer, values in self._scene.uniforms(self._valid):
+            if len(values) == 1:
+                if integer:
+                    uniforms.SetUniformi(name, int(values[0]))
+                else:
+                    uniforms.SetUniformf(name, values[0])
+            elif len(values) in (2, 3):
+                getattr(uniforms, "SetUniform%df" % len(values))(name, values)
+            else:
+                uniforms.SetUniform1fv(name, len(values), values)
+        uniforms.SetUniformi(BLOCK_SAMPLER, self._blocks.GetTextureUnit())
+        for name in FRAME_UNIFORMS:
+            uniforms.SetUniformi(name, 1)
+
+    def _render_start(self, caller, event):
+        volume = self._volume() if self._volume else None
+        if volume is None or volume.GetMapper() is not self:
+            _message("Error", self, "Call adaptivevolume.attach(volume) once the volume has "
+                     "this mapper: VTK does not tell a mapper which volume it draws.")
+            return
+        image = self.GetInput()
+        if image is None:
+            _message("Error", self, "No input image data: call SetInputData() or "
+                     "SetInputConnection().")
+            return
+        reason = self._fallback_reason(volume, image)
+        if reason:
+            self._render_stock(volume, reason)
+            return
+        invalid = _core.validate(self._settings)
+        if invalid:
+            _message("Error", self, "Invalid settings: %s(the last valid ones are used)" % invalid)
+        else:
+            self._valid = dict(self._settings)
+        window = self._window(volume)
+        try:
+            self._update_scene(volume, image, window)
+        except ValueError as error:
+            _message("Error", self, str(error))
+            self._render_stock(volume, "input it cannot read")
+            return
+        if self._scene.breakpoint_count > _core.MAX_BREAKPOINTS:
+            self._render_stock(volume, "transfer functions with more than %d breakpoints"
+                               % _core.MAX_BREAKPOINTS)
+            return
+        self._fallback = ""
+        # One table sample distance for every step (a voxel): tau undoes its correction.
+        self.SetSampleDistance(self._scene.voxel_size)
+        self._blocks.Activate()
+        self._set_uniforms(volume)
+        self._install_shader(volume)
+
+    def _render_end(self, caller, event):
+        if self._blocks_window is not None and self._blocks.GetHandle():
+            self._blocks.Deactivate()
+
+
+def _settings_accessors(name, kind, low=None, high=None):
+    def get(self):
+        return self._settings[name]
+
+    def set(self, value):
+        value = kind(value)
+        if low is not None:
+            value = max(low, min(high, value))
+        self._settings[name] = value
+
+    get.__name__, set.__name__ = "Get" + name, "Set" + name
+    return get, set
+
+
+for _name in _UNIFORM_SETTINGS:
+    _get, _set = _settings_accessors(_name, int if _name == "MaxStepsPerRay" else float)
+    setattr(vtkAdaptiveVolumeMapper, "Get" + _name, _get)
+    setattr(vtkAdaptiveVolumeMapper, "Set" + _name, _set)
+for _name, (_low, _high) in _ENUMS.items():
+    _get, _set = _settings_accessors(_name, int, _low, _high)
+    setattr(vtkAdaptiveVolumeMapper, "Get" + _name, _get)
+    setattr(vtkAdaptiveVolumeMapper, "Set" + _name, _set)

@@ -1,0 +1,99 @@
+"""The package on VTK from PyPI: the Python mapper, and the CPU path and test data from the
+numerical core (adaptivevolume._core), with the compiled variant's functions."""
+import numpy as np
+from vtkmodules.vtkCommonCore import VTK_FLOAT
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingOpenGL2 import (vtkFramebufferPass, vtkRenderStepsPass,
+                                            vtkTextureObject)
+from vtkmodules.util.numpy_support import numpy_to_vtk
+
+from . import _core, _scene
+from ._mapper import vtkAdaptiveVolumeMapper
+
+COMPILED = False
+
+
+def attach(volume):
+    """Tells the volume's adaptive mapper which volume it draws: the one extra line the Python
+    variant needs (VTK calls no Python override, and a mapper does not know its volume)."""
+    mapper = volume.GetMapper()
+    if isinstance(mapper, vtkAdaptiveVolumeMapper):
+        mapper.attach(volume)
+
+
+def integrate_image(image, prop, camera, width, height, **settings):
+    """The CPU path: one ray per pixel centre as a vtkRenderer of that size places them, with
+    the integrator's settings by their VTK names (e.g. IntegrationMethod=3 for the reference,
+    Tolerance=0.001). Returns (rgba (h*w, 4) float32 premultiplied, evaluations (h*w,),
+    truncated rays), rows bottom-up as VTK's images."""
+    values, origin, spacing, _, _ = _scene.read_field(image)
+    opacity, clamp_opacity, color, clamp_color, unit = _scene.read_transfer(prop)
+    nearest = prop.GetInterpolationType() == 0
+    rgba, evaluations, truncated = _core.integrate_image(
+        values, origin, spacing, nearest, opacity, clamp_opacity, color, clamp_color, unit,
+        _scene.ndc_to_world(camera, width, height), width, height, settings)
+    return rgba.reshape(-1, 4), evaluations.reshape(-1), truncated
+
+
+def _render_float(renderer):
+    window = renderer.GetRenderWindow()
+    # An ordinary frame first: a GPU mapper draws nothing through a framebuffer pass before
+    # it has drawn once without one (VTK 9.1 to 9.7).
+    window.Render()
+    framebuffer = vtkFramebufferPass()
+    framebuffer.SetColorFormat(vtkTextureObject.Float32)
+    framebuffer.SetDelegatePass(vtkRenderStepsPass())
+    previous = renderer.GetPass()
+    renderer.SetPass(framebuffer)
+    window.Render()
+    renderer.SetPass(previous)
+    window.MakeCurrent()
+    texture = framebuffer.GetColorTexture()
+    width, height = texture.GetWidth(), texture.GetHeight()
+    rgba = np.zeros((height, width, 4), np.float32)
+    texture.Download().Download2D(VTK_FLOAT, rgba, [width, height], 4, [0, 0])
+    framebuffer.ReleaseGraphicsResources(window)
+    return rgba.reshape(-1, 4)
+
+
+def capture_float(renderer, mapper=None):
+    """The renderer's premultiplied RGBA as 32-bit floats (h*w, 4), and with an adaptive mapper
+    its evaluations per pixel and truncated rays (else None, 0)."""
+    rgba = _render_float(renderer)
+    if mapper is None:
+        return rgba, None, 0
+    was = mapper.GetEvaluationOutput()
+    mapper.EvaluationOutputOn()
+    counts = _render_float(renderer)
+    mapper.SetEvaluationOutput(was)
+    return rgba, counts[:, 0].astype(np.int32), int((counts[:, 2] < 0).sum())
+
+
+def marschner_lobb(size, frequency=6.0, alpha=0.25):
+    """The Marschner-Lobb test volume as vtkMarschnerLobbSource makes it (float, spacing 1)."""
+    image = vtkImageData()
+    image.SetDimensions(size, size, size)
+    values = numpy_to_vtk(_core.marschner_lobb(size, frequency, alpha).ravel(), deep=True)
+    values.SetName("MarschnerLobb")
+    image.GetPointData().SetScalars(values)
+    return image
+
+
+def apply_preset(name, prop, low=0.0, high=1.0):
+    """Sets a named preset (vtkAdaptiveVolumePresets) on a vtkVolumeProperty over [low, high]."""
+    for preset in _core.presets():
+        if preset["name"] == name:
+            opacity = vtkPiecewiseFunction()
+            for x, a in preset["opacity"]:
+                opacity.AddPoint(low + (high - low) * x, a)
+            color = vtkColorTransferFunction()
+            color.SetColorSpaceToRGB()
+            for x, r, g, b in preset["color"]:
+                color.AddRGBPoint(low + (high - low) * x, r, g, b)
+            prop.SetScalarOpacity(opacity)
+            prop.SetColor(color)
+            prop.SetScalarOpacityUnitDistance(preset["unit_distance"])
+            return True
+    raise ValueError('Unknown preset "%s".' % name)

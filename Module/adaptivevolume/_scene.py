@@ -1,0 +1,64 @@
+"""VTK's objects read into the numpy arrays the numerical core takes (adaptivevolume._core),
+as the compiled module's vtkAdaptiveVolumeModel reads them: one component of point scalars,
+origin at the extent's first point, component 0's piecewise-linear transfer functions."""
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+# GL normalises 8-bit integer texels by these (VTK 9 reads them as k / 256: the GLSL corrects).
+TEXEL_UNITS = {np.dtype(np.uint8): 255.0, np.dtype(np.int8): 127.0}
+
+
+def read_field(image):
+    """(scalars (nz, ny, nx) float64, origin, spacing, range, texel unit) of a vtkImageData;
+    raises ValueError with the compiled module's messages on what it cannot integrate."""
+    scalars = image.GetPointData().GetScalars() if image is not None else None
+    dims = image.GetDimensions() if image is not None else (0, 0, 0)
+    if image is None or image.GetNumberOfPoints() == 0 or min(dims) < 1:
+        raise ValueError("The input's extent is empty.")
+    if scalars is None:
+        raise ValueError("The input has no point scalars.")
+    if scalars.GetNumberOfComponents() != 1:
+        raise ValueError('The input scalars "%s" have %d components; exactly one is supported.'
+                         % (scalars.GetName() or "", scalars.GetNumberOfComponents()))
+    direction = image.GetDirectionMatrix()
+    if direction is not None and not direction.IsIdentity():
+        raise ValueError("Oriented image data (a direction matrix other than identity) is not "
+                         "supported.")
+    raw = vtk_to_numpy(scalars)
+    values = raw.astype(np.float64).reshape(dims[2], dims[1], dims[0])
+    extent, origin, spacing = image.GetExtent(), image.GetOrigin(), image.GetSpacing()
+    start = [origin[k] + extent[2 * k] * spacing[k] for k in range(3)]
+    return (values, start, list(spacing), list(scalars.GetRange(0)),
+            TEXEL_UNITS.get(raw.dtype, 0.0))
+
+
+def _nodes(function, columns):
+    size = function.GetSize()
+    out = np.zeros((size, columns))
+    for i in range(size):
+        value = [0.0] * (columns + 2)
+        function.GetNodeValue(i, value)
+        out[i] = value[:columns]
+    return out
+
+
+def read_transfer(prop):
+    """(opacity (n, 2), clamp, colour (n, 4), clamp, unit distance) of component 0."""
+    opacity = prop.GetScalarOpacity(0)
+    if prop.GetColorChannels(0) == 1:
+        grey = _nodes(prop.GetGrayTransferFunction(0), 2)
+        color = np.column_stack([grey[:, 0], grey[:, 1], grey[:, 1], grey[:, 1]])
+        clamp_color = prop.GetGrayTransferFunction(0).GetClamping() != 0
+    else:
+        rgb = prop.GetRGBTransferFunction(0)
+        color = _nodes(rgb, 4)
+        clamp_color = rgb.GetClamping() != 0
+    return (_nodes(opacity, 2), opacity.GetClamping() != 0, color, clamp_color,
+            prop.GetScalarOpacityUnitDistance(0))
+
+
+def ndc_to_world(camera, width, height):
+    """The inverse of the camera's composite projection for a width x height viewport."""
+    matrix = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+    forward = np.array([[matrix.GetElement(r, c) for c in range(4)] for r in range(4)])
+    return np.linalg.inv(forward)
