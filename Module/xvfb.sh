@@ -10,5 +10,10 @@ done
 Xvfb "$avr_display" -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
 avr_xvfb_pid=$!
 trap 'kill "$avr_xvfb_pid" 2>/dev/null; wait "$avr_xvfb_pid" 2>/dev/null || true' EXIT
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${avr_display#:}" ] && break; sleep 0.1; done
+# Ready when its socket accepts a connection (the socket file alone may precede that).
+for _ in $(seq 100); do
+  /usr/bin/python3 -c "import socket, sys; socket.socket(socket.AF_UNIX).connect(sys.argv[1])" \
+    "/tmp/.X11-unix/X${avr_display#:}" 2>/dev/null && break
+  sleep 0.1
+done
 export DISPLAY="$avr_display"

@@ -53,8 +53,10 @@ def _shader_sources():
 
 
 def _message(kind, mapper, text):
-    vtkOutputWindow.GetInstance().DisplayText(
-        "%s: In vtkAdaptiveVolumeMapper (Python) %#x:\n%s\n" % (kind, id(mapper), text))
+    """An error or warning through VTK's output window, as vtkErrorMacro would print it."""
+    window = vtkOutputWindow.GetInstance()
+    display = window.DisplayErrorText if kind == "Error" else window.DisplayWarningText
+    display("%s: In vtkAdaptiveVolumeMapper (Python) %#x:\n%s\n" % (kind, id(mapper), text))
 
 
 class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
@@ -76,6 +78,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._scene_key = None
         self._blocks = vtkTextureObject()
         self._blocks_window = None
+        self._blocks_active = False
         self._installed = None  # (volume id, declarations) of what is on the shader property
         self._sources = _shader_sources()
         # The shader's table correction is undone by tau: the distance must stay fixed.
@@ -300,12 +303,14 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         # One table sample distance for every step (a voxel): tau undoes its correction.
         self.SetSampleDistance(self._scene.voxel_size)
         self._blocks.Activate()
+        self._blocks_active = True
         self._set_uniforms(volume)
         self._install_shader(volume)
 
     def _render_end(self, caller, event):
-        if self._blocks_window is not None and self._blocks.GetHandle():
+        if self._blocks_active:
             self._blocks.Deactivate()
+            self._blocks_active = False
 
 
 def _settings_accessors(name, kind, low=None, high=None):

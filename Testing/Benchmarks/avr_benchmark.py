@@ -53,6 +53,9 @@ BASELINE_STEP = 0.1  # every time is also a ratio to Riemann at this step on the
 TABLE_TOLERANCE = 0.005
 # A method "keeps" epsilon where at most this fraction of covered rays exceeds it in any channel.
 KEPT_FRACTION = 0.001
+# The integrators stop a ray where T < Tolerance / 4: fixed-step rows run at the smallest
+# epsilon of the table, so that the light they leave behind is within every epsilon.
+FIXED_STEP_TOLERANCE = min(TOLERANCES)
 
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 HEAD_FINE = "/usr/share/mricron/templates/ch2better.nii.gz"
@@ -121,11 +124,11 @@ def default_scenes(quick):
         Scene("ch2better", "MRI head ch2better (301x370x316, uint8, 0.5 mm)",
               lambda: nifti(HEAD_FINE), "MRIHead", (0.0, 0.0, True), 48, side=True),
         Scene("Spike", "Marschner-Lobb 64^3, opacity spike of half-width 1%",
-              lambda: marschner_lobb(64), "MarschnerLobbSpike", (30.0, 20.0, True), 48),
+              lambda: marschner_lobb(64), "MarschnerLobbSpike", (30.0, 20.0, True), 64),
         Scene("OpaqueBand", "Marschner-Lobb 64^3, alpha = 1 band",
-              lambda: marschner_lobb(64), "OpaqueBand", (30.0, 20.0, True), 48),
+              lambda: marschner_lobb(64), "OpaqueBand", (30.0, 20.0, True), 64),
         Scene("MostlyEmpty", "Marschner-Lobb 64^3, opacity above 0.88 only",
-              lambda: marschner_lobb(64), "MostlyEmpty", (30.0, 20.0, True), 48),
+              lambda: marschner_lobb(64), "MostlyEmpty", (30.0, 20.0, True), 64),
     ]
 
 
@@ -201,6 +204,7 @@ def configure(algorithm, config):
     if config.method == "Riemann":
         algorithm.SetIntegrationMethodToRiemann()
         algorithm.SetRiemannStep(config.step)
+        algorithm.SetTolerance(FIXED_STEP_TOLERANCE)
         return
     getattr(algorithm, "SetIntegrationMethodTo" + config.method)()
     getattr(algorithm, "SetErrorControlTo" + config.control.capitalize())()
@@ -447,6 +451,8 @@ CONVERGENCE = {
 # The adaptive series' steps there: h_max well above the scenes' so that epsilon, not h_max,
 # sets the step on smooth data.
 CONVERGENCE_TUNING = (0.5, 0.1, 16.0)
+# Fixed-step series there stop rays only where T < this / 4: no termination error to speak of.
+CONVERGENCE_FIXED_TOLERANCE = 1e-9
 
 
 def convergence_count(quick):
@@ -498,6 +504,7 @@ def convergence(quick, progress):
             progress.step("convergence: %s %s %g" % (name, series, parameter))
 
         cpu.SetIntegrationMethodToRiemann()
+        cpu.SetTolerance(CONVERGENCE_FIXED_TOLERANCE)
         for placement in ("Midpoint", "Stock"):
             getattr(cpu, "SetRiemannPlacementTo" + placement)()
             for h in riemann:
@@ -632,7 +639,8 @@ def main(argv=None):
 
     machine = {
         "date": started,
-        "command": "bash Testing/Benchmarks/run-benchmark.sh" + (" --quick" if args.quick else ""),
+        "command": " ".join(["bash Testing/Benchmarks/run-benchmark.sh"] + list(
+            sys.argv[1:] if argv is None else argv)),
         "cpu": report.cpu_name(),
         "cores": os.cpu_count(),
         "system": "%s %s" % (platform.system(), platform.release()),

@@ -34,6 +34,10 @@ FLOAT_AND_TABLE_FLOOR = 1e-3  # as the C++ tests (avrMapperTestScene.h)
 REFERENCE = 3  # IntegrationMethod of the CPU path's reference
 # What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
 # is still there.
+# VTK's own names the GLSL reads (Rendering/Shaders): a VTK that renames one fails to compile it.
+VTK_IDENTIFIERS = ("g_dirStep", "g_exit", "g_fragColor", "g_rayJitter", "g_rayOrigin",
+                   "g_rayTermination", "in_sampleDistance", "in_volume", "in_volume_scale",
+                   "in_volume_bias", "computeColor", "computeOpacity")
 TAG_MARKERS = {
     "//VTK::CustomUniforms::Dec": "uniform int avr_frame;",
     "//VTK::ComputeRayDirection::Dec": "#define AVR_BREAKPOINT_SLOTS",
@@ -138,12 +142,16 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.window.Render()
         self.mapper.RemoveObserver(tag)
         self.assertTrue(sources, "VTK %s built no ray-caster program with the adaptive GLSL: "
-                        "check that its fragment shader template still has %s" % (
-                            vtkVersion.GetVTKVersion(), ", ".join(TAG_MARKERS)))
+                        "check that its fragment shader template still has the tags %s and "
+                        "the names %s" % (vtkVersion.GetVTKVersion(), ", ".join(TAG_MARKERS),
+                                          ", ".join(VTK_IDENTIFIERS)))
         for name, marker in TAG_MARKERS.items():
             self.assertIn(marker, sources[-1],
                           "VTK %s's ray-caster fragment shader has no %s: the adaptive GLSL "
                           "cannot be installed" % (vtkVersion.GetVTKVersion(), name))
+        for name in VTK_IDENTIFIERS:
+            self.assertIn(name, sources[-1], "VTK %s's ray-caster fragment shader has no %s"
+                          % (vtkVersion.GetVTKVersion(), name))
 
     def test_3_baselines(self):
         self.window.Render()

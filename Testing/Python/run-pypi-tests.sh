@@ -1,31 +1,38 @@
 #!/usr/bin/env bash
-# The Python package on VTK from PyPI, rendering through OSMesa with no X server: for each VTK
-# version in AVR_PYPI_VTK_VERSIONS, a venv (made once per machine, with Debian's python3 and
-# that vtk wheel), the package's wheel built from this checkout and installed into it, and the
-# Python tests run against the C++ tests' baselines. Called by Testing/run-tests.sh (after
-# Module/setup.sh, which installs libosmesa6 and python3-venv).
+# The Python package on VTK from PyPI, rendering through OSMesa with no X server. For each VTK
+# version in AVR_PYPI_VTK_VERSIONS: vtk and numpy installed once per machine (a venv in
+# AVR_PYPI_VENVS, ~110-140 MB each), a fresh venv per run that sees them through a .pth file,
+# the package's wheel built from this checkout and installed into it, then the Python tests
+# against the C++ tests' baselines and the README's examples. Called by Testing/run-tests.sh
+# after Module/setup.sh (which installs libosmesa6, python3-venv and GLM).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 versions=${AVR_PYPI_VTK_VERSIONS:-9.5.2 9.7.2}
-venvs=${AVR_PYPI_VENVS:-${XDG_CACHE_HOME:-$HOME/.cache}/adaptivevolume}
-wheels="$root/build/pip-wheel"
+bases=${AVR_PYPI_VENVS:-${XDG_CACHE_HOME:-$HOME/.cache}/adaptivevolume}
+work="$root/build/pypi"
 temporary="$root/build/Testing/Temporary/pypi"
-mkdir -p "$venvs" "$temporary"
+rm -rf "$work"
+mkdir -p "$bases" "$work/wheel" "$temporary"
 
-rm -rf "$wheels"
 for version in $versions; do
-  venv="$venvs/vtk-$version"
-  if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
-    echo "-- making $venv (vtk $version from PyPI, once per machine)"
-    rm -rf "$venv"
-    /usr/bin/python3 -m venv "$venv"
-    "$venv/bin/pip" install -q "vtk==$version" numpy
+  base="$bases/vtk-$version"
+  if [ ! -x "$base/bin/python" ] || ! "$base/bin/python" -c "import vtk, numpy" 2>/dev/null; then
+    echo "-- installing vtk $version from PyPI into $base (once per machine)"
+    rm -rf "$base"
+    /usr/bin/python3 -m venv "$base"
+    "$base/bin/pip" install -q "vtk==$version" numpy
   fi
-  if [ ! -d "$wheels" ]; then
+  if [ -z "$(ls "$work/wheel")" ]; then
     echo "-- building the adaptivevolume wheel"
-    "$venv/bin/pip" wheel -q --no-deps -w "$wheels" "$root"
+    "$base/bin/pip" wheel -q --no-deps -w "$work/wheel" "$root"
   fi
-  "$venv/bin/pip" install -q --no-deps --force-reinstall "$wheels"/adaptivevolume-*.whl
+  venv="$work/venv-$version"
+  /usr/bin/python3 -m venv "$venv"
+  base_site=$("$base/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+  site=$("$venv/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+  echo "$base_site" > "$site/vtk-from-base.pth"
+  "$venv/bin/pip" install -q --no-deps --no-index "$work"/wheel/adaptivevolume-*.whl
+
   osmesa=(env -u DISPLAY VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow
     VTK_TESTING_IMAGE_COMPARE_METHOD=LEGACY_VALID "$venv/bin/python")
   echo "-- TestAdaptiveVolumeMapper.py on vtk $version (OSMesa)"
