@@ -147,6 +147,20 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     def SetRiemannPlacementToStock(self):
         self.SetRiemannPlacement(self.STOCK)
 
+    def __str__(self):
+        """VTK's PrintSelf of the superclass, then the integrator's settings."""
+        s = self._settings
+        lines = ["IntegrationMethod: %s" % self.GetIntegrationMethodAsString(),
+                 "ErrorControl: %s" % self.GetErrorControlAsString(),
+                 "RiemannPlacement: %s" % _core.placement_name(s["RiemannPlacement"])]
+        lines += ["%s: %s%s" % (name, s[name] if isinstance(s[name], int) else "%g" % s[name],
+                                " voxels" if name.endswith("Step") else "")
+                  for name in _UNIFORM_SETTINGS]
+        lines += ["ExactInterpolation: %s" % ("On" if self._exact else "Off"),
+                  "EvaluationOutput: %s" % ("On" if self._evaluations else "Off"),
+                  "FallbackReason: %s" % (self._fallback or "(none)")]
+        return super().__str__() + "".join("  %s\n" % line for line in lines)
+
     def attach(self, volume):
         """Tells the mapper the volume it draws (adaptivevolume.attach does it)."""
         self._volume = weakref.ref(volume)

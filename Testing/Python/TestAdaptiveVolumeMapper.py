@@ -18,6 +18,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkIOImage import vtkNIFTIImageReader
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkCamera, vtkColorTransferFunction,
                                          vtkPolyDataMapper, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty)
@@ -32,6 +33,8 @@ BASELINES, TEMPORARY = (os.path.abspath(p) for p in sys.argv[1:3])
 THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
 FLOAT_AND_TABLE_FLOOR = 1e-3  # as the C++ tests (avrMapperTestScene.h)
 REFERENCE = 3  # IntegrationMethod of the CPU path's reference
+HEAD = "/usr/share/mricron/templates/ch2.nii.gz"  # Debian's mricron-data
+HEAD_PIXELS = 48
 # What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
 # is still there.
 # VTK's own names the GLSL reads (Rendering/Shaders): a VTK that renames one fails to compile it.
@@ -127,6 +130,10 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
                          (0.005, 0.5, 0.1, 2.0, 0.5, 1000000))
         self.assertEqual(m.GetExactInterpolation(), 1)
         self.assertEqual(vtkAdaptiveVolumeMapper.GetMaxBreakpoints(), 63)
+        printed = str(m)
+        for line in ("IntegrationMethod: Coupled", "Tolerance: 0.005", "MinStep: 0.1 voxels",
+                     "MaxStepsPerRay: 1000000", "ExactInterpolation: On"):
+            self.assertIn(line, printed)
 
     def test_2_tags(self):
         """VTK's template still has the tags the GLSL goes into (the composed source shows
@@ -239,6 +246,60 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertEqual(self.mapper.GetFallbackReason(), "")
         again, _, _ = adaptivevolume.capture_float(self.renderer)
         self.assertLess(np.abs(again - before).max(), 1e-6)
+
+    def test_7_head_agreement(self):
+        """The 8-bit MRI head (VTK reads 8-bit texels as k / 256, which the GLSL corrects), as
+        TestAdaptiveVolumeMapperAgreement sees it, smaller: coupled at eps = 0.005 against the
+        CPU reference, at the CPU path's cost."""
+        if not os.path.exists(HEAD):
+            self.skipTest("no %s (Debian's mricron-data)" % HEAD)
+        reader = vtkNIFTIImageReader()
+        reader.SetFileName(HEAD)
+        reader.Update()
+        head = reader.GetOutput()
+        prop = vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        adaptivevolume.apply_preset("MRIHead", prop, *head.GetPointData().GetScalars().GetRange())
+        mapper = vtkAdaptiveVolumeMapper()
+        mapper.SetInputData(head)
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        adaptivevolume.attach(volume)
+        renderer = vtkRenderer()
+        renderer.AddVolume(volume)
+        self.window.RemoveRenderer(self.renderer)
+        self.window.AddRenderer(renderer)
+        self.window.SetSize(HEAD_PIXELS, HEAD_PIXELS)
+        camera = renderer.GetActiveCamera()
+        camera.ParallelProjectionOn()
+        renderer.ResetCamera()
+        camera.Azimuth(30.0)
+        camera.Elevation(20.0)
+        camera.OrthogonalizeViewUp()
+        renderer.ResetCamera()
+        renderer.ResetCameraClippingRange()
+        eps = 0.005
+        reference, counted, _ = adaptivevolume.integrate_image(
+            head, prop, camera, HEAD_PIXELS, HEAD_PIXELS, IntegrationMethod=REFERENCE)
+        covered = counted > 0
+        _, cpu_evaluations, _ = adaptivevolume.integrate_image(
+            head, prop, camera, HEAD_PIXELS, HEAD_PIXELS, Tolerance=eps)
+        image, evaluations, truncated = adaptivevolume.capture_float(renderer, mapper)
+        self.window.RemoveRenderer(renderer)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(200, 200)
+        result = adaptivevolume.compare(image, reference, eps + FLOAT_AND_TABLE_FLOOR, covered)
+        within = [1.0 - a for a in result["above"]]
+        print("head, eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%; evaluations "
+              "per ray GPU %.1f, CPU %.1f" % ((eps, FLOAT_AND_TABLE_FLOOR)
+                                              + tuple(100 * w for w in within)
+                                              + (evaluations[covered].mean(),
+                                                 cpu_evaluations[covered].mean())))
+        self.assertGreaterEqual(min(within), 0.99)
+        self.assertEqual(truncated, 0)
+        self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
+                            - 1.0), 0.1)
 
     def test_6_cpu_closed_form(self):
         """The CPU path on a constant slab, seen along x: every method gives
