@@ -121,7 +121,71 @@ avr::Settings MakeSettings(const py::dict& d, double voxel)
   return s;
 }
 
-// What the shader needs of one volume and its transfer functions, kept between frames.
+// A volume and its transfer functions in the core's form, kept between images.
+struct ImageScene
+{
+  avr::Volume Field;
+  avr::TransferFunction Transfer;
+};
+
+// One ray per pixel centre of a width x height image, rows shared among the cores.
+py::tuple IntegrateImage(
+  const ImageScene& image, Doubles ndcToWorld, int width, int height, const py::dict& settings)
+{
+  if (width < 1 || height < 1)
+  {
+    throw std::invalid_argument("the image must be at least 1 x 1");
+  }
+  if (ndcToWorld.ndim() != 2 || ndcToWorld.shape(0) != 4 || ndcToWorld.shape(1) != 4)
+  {
+    throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
+  }
+  const avr::Settings s = MakeSettings(settings, image.Field.GetVoxelSize());
+  const std::string invalid = avr::Validate(s);
+  if (!invalid.empty())
+  {
+    throw std::invalid_argument("Invalid settings: " + invalid);
+  }
+  avr::ImageRays rays;
+  rays.Width = width;
+  rays.Height = height;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      rays.NdcToWorld[c][r] = ndcToWorld.at(r, c); // numpy rows, GLM columns
+    }
+  }
+  py::array_t<float> rgba({ height, width, 4 });
+  py::array_t<int> evaluations({ height, width });
+  float* colorOut = rgba.mutable_data();
+  int* countOut = evaluations.mutable_data();
+  const avr::Scene scene{ &image.Field, &image.Transfer };
+  std::atomic<int> nextRow(0);
+  std::atomic<long long> truncated(0);
+  {
+    py::gil_scoped_release release;
+    auto work = [&] {
+      for (int row; (row = nextRow++) < height;)
+      {
+        truncated += avr::IntegrateRow(scene, s, rays, row, colorOut, countOut).TruncatedRays;
+      }
+    };
+    std::vector<std::thread> threads(std::max(1u, std::thread::hardware_concurrency()) - 1);
+    for (std::thread& t : threads)
+    {
+      t = std::thread(work);
+    }
+    work();
+    for (std::thread& t : threads)
+    {
+      t.join();
+    }
+  }
+  return py::make_tuple(rgba, evaluations, truncated.load());
+}
+
+// What the shader needs of one scene, kept between frames.
 struct ShaderScene
 {
   avr::ShaderTables Tables;
@@ -154,92 +218,48 @@ PYBIND11_MODULE(_core, m)
     [](int v) { return avr::PlacementName(static_cast<avr::RiemannPlacement>(v)); });
   m.def("validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
     "Empty when the settings are usable, else what is wrong with them.");
+  // The enumerations' values, as the VTK classes' constants.
+  m.attr("RIEMANN") = static_cast<int>(avr::Method::Riemann);
+  m.attr("COUPLED") = static_cast<int>(avr::Method::Coupled);
+  m.attr("DECOUPLED") = static_cast<int>(avr::Method::Decoupled);
+  m.attr("REFERENCE") = static_cast<int>(avr::Method::Reference);
+  m.attr("BUDGET") = static_cast<int>(avr::ErrorControl::Budget);
+  m.attr("PAPER") = static_cast<int>(avr::ErrorControl::Paper);
+  m.attr("MIDPOINT") = static_cast<int>(avr::RiemannPlacement::Midpoint);
+  m.attr("STOCK") = static_cast<int>(avr::RiemannPlacement::Stock);
   m.attr("ALPHA_MAX") = AVR_ALPHA_MAX;
   m.attr("MAX_BREAKPOINTS") = avr::ShaderMaxBreakpoints;
 
-  m.def("integrate_image",
-    [](Doubles scalars, const std::vector<double>& origin, const std::vector<double>& spacing,
-      bool nearest, Doubles opacity, bool clampOpacity, Doubles color, bool clampColor,
-      double unitDistance, Doubles ndcToWorld, int width, int height, const py::dict& settings) {
-      if (width < 1 || height < 1)
-      {
-        throw std::invalid_argument("the image must be at least 1 x 1");
-      }
-      if (ndcToWorld.ndim() != 2 || ndcToWorld.shape(0) != 4 || ndcToWorld.shape(1) != 4)
-      {
-        throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
-      }
-      const avr::Volume field = MakeVolume(scalars, origin, spacing, nearest);
-      const avr::TransferFunction transfer =
-        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance);
-      const avr::Settings s = MakeSettings(settings, field.GetVoxelSize());
-      const std::string invalid = avr::Validate(s);
-      if (!invalid.empty())
-      {
-        throw std::invalid_argument("Invalid settings: " + invalid);
-      }
-      avr::ImageRays rays;
-      rays.Width = width;
-      rays.Height = height;
-      for (int r = 0; r < 4; ++r)
-      {
-        for (int c = 0; c < 4; ++c)
-        {
-          rays.NdcToWorld[c][r] = ndcToWorld.at(r, c); // numpy rows, GLM columns
-        }
-      }
-      py::array_t<float> rgba({ height, width, 4 });
-      py::array_t<int> evaluations({ height, width });
-      float* colorOut = rgba.mutable_data();
-      int* countOut = evaluations.mutable_data();
-      const avr::Scene scene{ &field, &transfer };
-      std::atomic<int> nextRow(0);
-      std::atomic<long long> truncated(0);
-      {
-        py::gil_scoped_release release;
-        auto work = [&] {
-          for (int row; (row = nextRow++) < height;)
-          {
-            truncated += avr::IntegrateRow(scene, s, rays, row, colorOut, countOut).TruncatedRays;
-          }
-        };
-        std::vector<std::thread> threads(std::max(1u, std::thread::hardware_concurrency()) - 1);
-        for (std::thread& t : threads)
-        {
-          t = std::thread(work);
-        }
-        work();
-        for (std::thread& t : threads)
-        {
-          t.join();
-        }
-      }
-      return py::make_tuple(rgba, evaluations, truncated.load());
-    },
-    py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
-    py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
-    py::arg("unit_distance"), py::arg("ndc_to_world"), py::arg("width"), py::arg("height"),
-    py::arg("settings"),
-    "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
-    "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated rays).");
+  py::class_<ImageScene>(m, "ImageScene",
+    "A volume (scalars (nz, ny, nx) in VTK's point order) and its piecewise-linear transfer "
+    "functions (opacity rows (x, alpha), colour rows (x, r, g, b)) in the core's form.")
+    .def(py::init([](Doubles scalars, const std::vector<double>& origin,
+                    const std::vector<double>& spacing, bool nearest, Doubles opacity,
+                    bool clampOpacity, Doubles color, bool clampColor, double unitDistance) {
+      return ImageScene{ MakeVolume(scalars, origin, spacing, nearest),
+        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance) };
+    }),
+      py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
+      py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
+      py::arg("unit_distance"))
+    .def("integrate", &IntegrateImage, py::arg("ndc_to_world"), py::arg("width"),
+      py::arg("height"), py::arg("settings"),
+      "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
+      "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated "
+      "rays).");
 
   py::class_<ShaderScene>(m, "ShaderScene",
     "The block grid, breakpoints and texel mapping the GLSL integrator reads.")
-    .def(py::init([](Doubles scalars, const std::vector<double>& origin,
-                    const std::vector<double>& spacing, bool nearest, Doubles opacity,
-                    bool clampOpacity, Doubles color, bool clampColor, double unitDistance,
-                    const std::vector<double>& range, double texelUnit) {
-      const avr::Volume field = MakeVolume(scalars, origin, spacing, nearest);
-      const avr::TransferFunction transfer =
-        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance);
+    .def(py::init([](const ImageScene& image, const std::vector<double>& range,
+                    double texelUnit, double unitDistance) {
       if (range.size() != 2)
       {
         throw std::invalid_argument("range needs 2 values");
       }
-      ShaderScene scene;
-      scene.Tables = avr::MakeShaderTables(field, transfer, range.data(), texelUnit, unitDistance);
-      return scene;
-    }))
+      return ShaderScene{ avr::MakeShaderTables(
+        image.Field, image.Transfer, range.data(), texelUnit, unitDistance) };
+    }),
+      py::arg("scene"), py::arg("range"), py::arg("texel_unit"), py::arg("unit_distance"))
     .def_property_readonly("block_count",
       [](const ShaderScene& s) {
         const glm::ivec3& b = s.Tables.BlockCount;

@@ -9,11 +9,12 @@ gives the compiled VTK module's mapper where the module was built against the ru
 vtkOpenGLGPUVolumeRayCastMapper with the same methods, defaults and GLSL. Both variants have:
 
 - attach(volume): the one extra line the Python variant needs, harmless on the compiled one;
-- integrate_image(image, property, camera, width, height, **settings): the CPU path;
+- ImageIntegrator(image, property).render(camera, width, height, **settings): the CPU path,
+  and integrate_image(image, property, camera, width, height, **settings) for one image;
 - capture_float(renderer, mapper=None): a render read back as 32-bit float;
 - compare(image, reference, tolerance, covered=None): the per-channel error;
 - marschner_lobb(size), apply_preset(name, property, low, high): the test data;
-- COMPILED: which variant this is.
+- COMPILED: which variant this is; REFERENCE: the IntegrationMethod of the CPU reference.
 """
 import importlib.util
 
@@ -21,10 +22,5 @@ from ._compare import compare  # noqa: F401
 
 if importlib.util.find_spec(__name__ + ".AdaptiveVolumeRendering") is not None:
     from ._compiled_variant import *  # noqa: F401,F403
-    from ._compiled_variant import COMPILED, apply_preset, attach, capture_float  # noqa: F401
-    from ._compiled_variant import integrate_image, marschner_lobb  # noqa: F401
 else:
     from ._python_variant import *  # noqa: F401,F403
-    from ._python_variant import COMPILED, apply_preset, attach, capture_float  # noqa: F401
-    from ._python_variant import integrate_image, marschner_lobb  # noqa: F401
-    from ._python_variant import vtkAdaptiveVolumeMapper  # noqa: F401

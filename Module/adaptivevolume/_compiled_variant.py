@@ -2,12 +2,20 @@
 the compiled classes, and the Python variant's functions on top of them."""
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
+from . import AdaptiveVolumeData, AdaptiveVolumeRendering
 from .AdaptiveVolumeData import *  # noqa: F401,F403
 from .AdaptiveVolumeRendering import *  # noqa: F401,F403
 from .AdaptiveVolumeData import vtkAdaptiveVolumePresets, vtkMarschnerLobbSource
 from .AdaptiveVolumeRendering import vtkAdaptiveVolumeFloatCapture, vtkAdaptiveVolumeIntegrator
 
+# The compiled classes, and the functions both variants have.
+__all__ = [name for module in (AdaptiveVolumeData, AdaptiveVolumeRendering)
+           for name in dir(module) if name.startswith("vtk")] + [
+    "COMPILED", "REFERENCE", "ImageIntegrator", "apply_preset", "attach", "capture_float",
+    "integrate_image", "marschner_lobb"]
+
 COMPILED = True
+REFERENCE = vtkAdaptiveVolumeIntegrator.REFERENCE  # the CPU path's certified integrator
 
 
 def attach(volume):
@@ -15,23 +23,49 @@ def attach(volume):
     variant needs this call; one script runs on both.)"""
 
 
+# The integrator's settings by their VTK names, and their defaults.
+_SETTINGS = ("IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
+             "InitialStep", "MinStep", "MaxStep", "RiemannStep", "ReferenceTolerance",
+             "MaxStepsPerRay")
+_DEFAULTS = {name: getattr(vtkAdaptiveVolumeIntegrator(), "Get" + name)() for name in _SETTINGS}
+
+
+class ImageIntegrator:
+    """The CPU path (vtkAdaptiveVolumeIntegrator) over one image and volume property, kept
+    between renders; the settings by their VTK names, the defaults for those not given."""
+
+    def __init__(self, image, prop):
+        self.integrator = vtkAdaptiveVolumeIntegrator()
+        self.integrator.SetInputData(image)
+        self.integrator.SetVolumeProperty(prop)
+
+    def render(self, camera, width, height, **settings):
+        """(rgba (h*w, 4) float32 premultiplied, evaluations (h*w,), truncated rays)."""
+        unknown = set(settings) - set(_SETTINGS)
+        if unknown:
+            raise ValueError("unknown settings: %s" % ", ".join(sorted(unknown)))
+        integrator = self.integrator
+        values = dict(_DEFAULTS, **settings)
+        # Steps widened first, so that no intermediate state is invalid.
+        integrator.SetMinStep(min(values["MinStep"], integrator.GetMinStep()))
+        integrator.SetMaxStep(max(values["MaxStep"], integrator.GetMaxStep()))
+        for name in _SETTINGS:
+            getattr(integrator, "Set" + name)(values[name])
+        integrator.SetCamera(camera)
+        integrator.SetOutputSize(width, height)
+        integrator.Modified()  # the camera may have moved without a new one
+        integrator.Update()
+        data = integrator.GetOutput().GetPointData()
+        if data.GetArray("RGBA") is None:
+            raise ValueError("vtkAdaptiveVolumeIntegrator produced no image (see its error)")
+        return (vtk_to_numpy(data.GetArray("RGBA")).copy(),
+                vtk_to_numpy(data.GetArray("Evaluations")).copy(),
+                integrator.GetLastTruncatedRays())
+
+
 def integrate_image(image, prop, camera, width, height, **settings):
-    """The CPU path (vtkAdaptiveVolumeIntegrator): (rgba (h*w, 4) float32, evaluations (h*w,),
-    truncated rays)."""
-    integrator = vtkAdaptiveVolumeIntegrator()
-    integrator.SetInputData(image)
-    integrator.SetVolumeProperty(prop)
-    integrator.SetCamera(camera)
-    integrator.SetOutputSize(width, height)
-    for name, value in settings.items():
-        getattr(integrator, "Set" + name)(value)
-    integrator.Update()
-    data = integrator.GetOutput().GetPointData()
-    if data.GetArray("RGBA") is None:
-        raise ValueError("vtkAdaptiveVolumeIntegrator produced no image (see its error above)")
-    return (vtk_to_numpy(data.GetArray("RGBA")).copy(),
-            vtk_to_numpy(data.GetArray("Evaluations")).copy(),
-            integrator.GetLastTruncatedRays())
+    """One image of the CPU path (ImageIntegrator.render, without keeping the integrator)."""
+    return ImageIntegrator(image, prop).render(camera, width, height, **settings)
 
 
 def capture_float(renderer, mapper=None):

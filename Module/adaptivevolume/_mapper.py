@@ -11,10 +11,9 @@ What differs from the compiled class: a single-slice input falls back to the sto
 settings are reported and the last valid ones kept.
 """
 import os
-import weakref
 
 import numpy as np
-from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkOutputWindow
+from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkOutputWindow, vtkWeakReference
 from vtkmodules.vtkRenderingCore import vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
@@ -38,8 +37,10 @@ FRAME_UNIFORMS = ("avr_frame", "avr_uniformsFrame")
 BLOCK_SAMPLER = "avr_blocks"
 
 _DEFAULTS = _core.defaults()
-# Name, type, lowest and highest value (enumerations are clamped, as vtkSetClampMacro does).
-_ENUMS = {"IntegrationMethod": (0, 2), "ErrorControl": (0, 1), "RiemannPlacement": (0, 1)}
+# The enumerations' ranges (clamped, as vtkSetClampMacro does; the mapper has no reference).
+_ENUMS = {"IntegrationMethod": (_core.RIEMANN, _core.DECOUPLED),
+          "ErrorControl": (_core.BUDGET, _core.PAPER),
+          "RiemannPlacement": (_core.MIDPOINT, _core.STOCK)}
 _UNIFORM_SETTINGS = ("Tolerance", "InitialStep", "MinStep", "MaxStep", "RiemannStep",
                      "MaxStepsPerRay")
 
@@ -62,9 +63,9 @@ def _message(kind, mapper, text):
 class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     """The adaptive GPU mapper: see the compiled class's documentation (README)."""
 
-    RIEMANN, COUPLED, DECOUPLED = 0, 1, 2
-    BUDGET, PAPER = 0, 1
-    MIDPOINT, STOCK = 0, 1
+    RIEMANN, COUPLED, DECOUPLED = _core.RIEMANN, _core.COUPLED, _core.DECOUPLED
+    BUDGET, PAPER = _core.BUDGET, _core.PAPER
+    MIDPOINT, STOCK = _core.MIDPOINT, _core.STOCK
 
     def __init__(self):
         super().__init__()
@@ -74,8 +75,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._evaluations = False
         self._volume = None
         self._fallback = ""
+        self._cache = _scene.SceneCache()
         self._scene = None
-        self._scene_key = None
         self._blocks = vtkTextureObject()
         self._blocks_window = None
         self._blocks_active = False
@@ -84,8 +85,11 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         # The shader's table correction is undone by tau: the distance must stay fixed.
         self.AutoAdjustSampleDistancesOff()
         self.LockSampleDistanceToInputSpacingOff()
-        self.AddObserver(vtkCommand.VolumeMapperRenderStartEvent, self._render_start)
-        self.AddObserver(vtkCommand.VolumeMapperRenderEndEvent, self._render_end)
+        # Module functions, not bound methods: a bound method held by the C++ observer would
+        # keep this Python object, and through it the mapper, alive for ever. VTK hands the
+        # callback the mapper, with this class and its attributes, however often re-wrapped.
+        self.AddObserver(vtkCommand.VolumeMapperRenderStartEvent, _on_render_start)
+        self.AddObserver(vtkCommand.VolumeMapperRenderEndEvent, _on_render_end)
 
     # --- the compiled class's API ----------------------------------------------------------
 
@@ -162,8 +166,10 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         return super().__str__() + "".join("  %s\n" % line for line in lines)
 
     def attach(self, volume):
-        """Tells the mapper the volume it draws (adaptivevolume.attach does it)."""
-        self._volume = weakref.ref(volume)
+        """Tells the mapper the volume it draws (adaptivevolume.attach does it). Held weakly, at
+        the C++ level: the volume holds the mapper."""
+        self._volume = vtkWeakReference()
+        self._volume.Set(volume)
 
     # --- one frame -------------------------------------------------------------------------
 
@@ -221,15 +227,10 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     def _update_scene(self, volume, image, window):
         """The core's shader tables, rebuilt when the input or the property change."""
         prop = volume.GetProperty()
-        nearest = prop.GetInterpolationType() == 0  # VTK_NEAREST_INTERPOLATION
-        key = (id(image), image.GetMTime(), id(prop), prop.GetMTime(), nearest)
-        if key != self._scene_key:
-            values, origin, spacing, value_range, texel_unit = _scene.read_field(image)
-            opacity, clamp_opacity, color, clamp_color, unit = _scene.read_transfer(prop)
-            self._scene = _core.ShaderScene(values, origin, spacing, nearest, opacity,
-                                            clamp_opacity, color, clamp_color, unit,
-                                            value_range, texel_unit)
-            self._scene_key = key
+        if self._cache.update(image, prop):
+            self._scene = _core.ShaderScene(self._cache.scene, self._cache.range,
+                                            self._cache.texel_unit,
+                                            prop.GetScalarOpacityUnitDistance(0))
             self._blocks_window = None
         if self._blocks_window is not window:
             nx, ny, nz = self._scene.block_count
@@ -282,8 +283,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         for name in FRAME_UNIFORMS:
             uniforms.SetUniformi(name, 1)
 
-    def _render_start(self, caller, event):
-        volume = self._volume() if self._volume else None
+    def _render_start(self):
+        volume = self._volume.Get() if self._volume else None
         if volume is None or volume.GetMapper() is not self:
             _message("Error", self, "Call adaptivevolume.attach(volume) once the volume has "
                      "this mapper: VTK does not tell a mapper which volume it draws.")
@@ -321,10 +322,18 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._set_uniforms(volume)
         self._install_shader(volume)
 
-    def _render_end(self, caller, event):
+    def _render_end(self):
         if self._blocks_active:
             self._blocks.Deactivate()
             self._blocks_active = False
+
+
+def _on_render_start(mapper, event):
+    mapper._render_start()
+
+
+def _on_render_end(mapper, event):
+    mapper._render_end()
 
 
 def _settings_accessors(name, kind, low=None, high=None):

@@ -2,9 +2,8 @@
 numerical core (adaptivevolume._core), with the compiled variant's functions."""
 import numpy as np
 from vtkmodules.vtkCommonCore import VTK_FLOAT
-from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingOpenGL2 import (vtkFramebufferPass, vtkRenderStepsPass,
                                             vtkTextureObject)
 from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -12,7 +11,12 @@ from vtkmodules.util.numpy_support import numpy_to_vtk
 from . import _core, _scene
 from ._mapper import vtkAdaptiveVolumeMapper
 
+# The Python class, and the functions both variants have.
+__all__ = ["vtkAdaptiveVolumeMapper", "COMPILED", "REFERENCE", "ImageIntegrator", "apply_preset",
+           "attach", "capture_float", "integrate_image", "marschner_lobb"]
+
 COMPILED = False
+REFERENCE = _core.REFERENCE  # IntegrationMethod of the CPU path's certified integrator
 
 
 def attach(volume):
@@ -23,18 +27,28 @@ def attach(volume):
         mapper.attach(volume)
 
 
+class ImageIntegrator:
+    """The CPU path over one image and volume property: one ray per pixel centre of a camera's
+    image as a vtkRenderer of that size places them, the settings by their VTK names (the
+    integrator's defaults for those not given; IntegrationMethod=3 is the reference). The
+    core's copy of the scene is kept between renders."""
+
+    def __init__(self, image, prop):
+        self.image, self.prop = image, prop
+        self._cache = _scene.SceneCache()
+
+    def render(self, camera, width, height, **settings):
+        """(rgba (h*w, 4) float32 premultiplied, evaluations (h*w,), truncated rays), rows
+        bottom-up as VTK's images; ValueError on what cannot be integrated."""
+        self._cache.update(self.image, self.prop)
+        rgba, evaluations, truncated = self._cache.scene.integrate(
+            _scene.ndc_to_world(camera, width, height), width, height, settings)
+        return rgba.reshape(-1, 4), evaluations.reshape(-1), truncated
+
+
 def integrate_image(image, prop, camera, width, height, **settings):
-    """The CPU path: one ray per pixel centre as a vtkRenderer of that size places them, with
-    the integrator's settings by their VTK names (e.g. IntegrationMethod=3 for the reference,
-    Tolerance=0.001). Returns (rgba (h*w, 4) float32 premultiplied, evaluations (h*w,),
-    truncated rays), rows bottom-up as VTK's images."""
-    values, origin, spacing, _, _ = _scene.read_field(image)
-    opacity, clamp_opacity, color, clamp_color, unit = _scene.read_transfer(prop)
-    nearest = prop.GetInterpolationType() == 0
-    rgba, evaluations, truncated = _core.integrate_image(
-        values, origin, spacing, nearest, opacity, clamp_opacity, color, clamp_color, unit,
-        _scene.ndc_to_world(camera, width, height), width, height, settings)
-    return rgba.reshape(-1, 4), evaluations.reshape(-1), truncated
+    """One image of the CPU path (ImageIntegrator.render, without keeping the scene)."""
+    return ImageIntegrator(image, prop).render(camera, width, height, **settings)
 
 
 def _render_float(renderer):

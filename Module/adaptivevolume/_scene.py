@@ -4,6 +4,8 @@ origin at the extent's first point, component 0's piecewise-linear transfer func
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
+from . import _core
+
 # GL normalises 8-bit integer texels by these (VTK 9 reads them as k / 256: the GLSL corrects).
 TEXEL_UNITS = {np.dtype(np.uint8): 255.0, np.dtype(np.int8): 127.0}
 
@@ -62,3 +64,29 @@ def ndc_to_world(camera, width, height):
     matrix = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
     forward = np.array([[matrix.GetElement(r, c) for c in range(4)] for r in range(4)])
     return np.linalg.inv(forward)
+
+
+def nearest(prop):
+    return prop.GetInterpolationType() == 0  # VTK_NEAREST_INTERPOLATION
+
+
+class SceneCache:
+    """The core's copy of an image and a volume property (adaptivevolume._core.ImageScene),
+    made again only when either, or the interpolation, changes."""
+
+    def __init__(self):
+        self._key = None
+        self.scene = None
+        self.range = None
+        self.texel_unit = 0.0
+
+    def update(self, image, prop):
+        key = (id(image), image.GetMTime(), id(prop), prop.GetMTime(), nearest(prop))
+        if key != self._key:
+            values, origin, spacing, self.range, self.texel_unit = read_field(image)
+            opacity, clamp_opacity, color, clamp_color, unit = read_transfer(prop)
+            self.scene = _core.ImageScene(values, origin, spacing, nearest(prop), opacity,
+                                          clamp_opacity, color, clamp_color, unit)
+            self._key = key
+            return True
+        return False

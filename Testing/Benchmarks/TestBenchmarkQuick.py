@@ -13,6 +13,7 @@ import avr_benchmark
 import avr_benchmark_report as report
 
 OUT = os.path.join(sys.argv[1], "benchmark-quick")
+OURS = {"CPU": avr_benchmark.CPU_PATH, "GL": avr_benchmark.GL_PATH}
 
 
 class TestBenchmarkQuick(unittest.TestCase):
@@ -66,14 +67,14 @@ class TestBenchmarkQuick(unittest.TestCase):
                 self.assertGreater(float(r["evaluations_per_ray"]), 0.0)
                 self.assertEqual(int(r["truncated_rays"]), 0)
         for scene in self.scenes:
-            for path, renderer in report.OURS.items():
-                base = self.find(scene, path, renderer, "Riemann h=0.1")
+            for path in report.PATHS:
+                base = self.find(scene, path, OURS[path], "Riemann h=0.1")
                 self.assertAlmostEqual(float(base["ratio_to_riemann_0.1"]), 1.0)
             # Both paths integrate the same samples: equal Riemann cost, adaptive cost close.
             for label in ("Riemann h=0.5", "Coupled eps=0.005 budget (0.5, 0.1, 2)"):
-                cpu = float(self.find(scene, "CPU", report.OURS["CPU"], label)
+                cpu = float(self.find(scene, "CPU", OURS["CPU"], label)
                             ["evaluations_per_ray"])
-                gl = float(self.find(scene, "GL", report.OURS["GL"], label)
+                gl = float(self.find(scene, "GL", OURS["GL"], label)
                            ["evaluations_per_ray"])
                 self.assertLess(abs(cpu - gl), 0.1 * cpu, (scene, label))
         with open(os.path.join(OUT, "report.md")) as f:
@@ -87,8 +88,8 @@ class TestBenchmarkQuick(unittest.TestCase):
     def test_what_the_methods_do(self):
         # The spike: the budget control keeps epsilon on the CPU, the paper's does not.
         spike = self.scenes[1]
-        budget = self.find(spike, "CPU", report.OURS["CPU"], "Coupled eps=0.005 budget (0.5, 0.1, 2)")
-        paper = self.find(spike, "CPU", report.OURS["CPU"], "Coupled eps=0.005 paper (0.5, 0.1, 2)")
+        budget = self.find(spike, "CPU", OURS["CPU"], "Coupled eps=0.005 budget (0.5, 0.1, 2)")
+        paper = self.find(spike, "CPU", OURS["CPU"], "Coupled eps=0.005 paper (0.5, 0.1, 2)")
         worst = lambda r: max(float(r["pct_above_0.005_%s" % c]) for c in "RGBA")
         self.assertEqual(worst(budget), 0.0)
         self.assertGreater(worst(paper), 10.0)

@@ -2,8 +2,9 @@
 and for the peers a user would pick instead.
 
 For each scene (dataset, transfer-function preset, view, image size) it renders the reference
-(the CPU path's certified integrator) and then, on the CPU path (vtkAdaptiveVolumeIntegrator)
-and the GL path (vtkAdaptiveVolumeMapper, read back as float):
+(the CPU path's certified integrator) and then, on the CPU path (the numerical core:
+vtkAdaptiveVolumeIntegrator, or its Python extension on PyPI's VTK) and the GL path
+(vtkAdaptiveVolumeMapper, read back as float):
 
 - Riemann h in RIEMANN_STEPS;
 - Coupled and Decoupled, epsilon in TOLERANCES, under both step tunings of TUNINGS and both error
@@ -17,7 +18,11 @@ renders after a warm-up, and ratios to Riemann h = 0.1 on the same path, measure
 run. Then a convergence study (error against evaluations per ray) and the growth of the cost
 with the volume size, the image size and epsilon. avr_benchmark_report.py writes the results.
 
-    run-benchmark.sh [--quick] [--out DIR] [--readme README.md]
+    run-benchmark.sh [--quick] [--out DIR] [--readme README.md] [--scenes ...] [--paths ...]
+
+It uses only the adaptivevolume package's API common to both of its variants, so it runs on
+Debian's VTK with the compiled module and on PyPI's VTK with the Python class (OSMesa, or EGL
+on a GPU machine: run-benchmark-pypi.sh).
 """
 import argparse
 import os
@@ -26,20 +31,14 @@ import statistics
 import sys
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Optional, Tuple
+from typing import Callable, Dict, Optional, Tuple
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtk.util.numpy_support import numpy_to_vtk
 
-from adaptivevolume import (
-    vtkAdaptiveVolumeFloatCapture,
-    vtkAdaptiveVolumeImageComparison,
-    vtkAdaptiveVolumeIntegrator,
-    vtkAdaptiveVolumeMapper,
-    vtkAdaptiveVolumePresets,
-    vtkMarschnerLobbSource,
-)
+import adaptivevolume
+from adaptivevolume import ImageIntegrator, capture_float, vtkAdaptiveVolumeMapper
 
 import avr_benchmark_report as report
 
@@ -60,6 +59,14 @@ FIXED_STEP_TOLERANCE = min(TOLERANCES)
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 HEAD_FINE = "/usr/share/mricron/templates/ch2better.nii.gz"
 
+PATHS = ("CPU", "GL")
+# The GL mapper's settings by their VTK names, and their defaults (the class's own).
+MAPPER_SETTINGS = ("IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
+                   "InitialStep", "MinStep", "MaxStep", "RiemannStep")
+METHODS = {"Riemann": vtkAdaptiveVolumeMapper.RIEMANN, "Coupled": vtkAdaptiveVolumeMapper.COUPLED,
+           "Decoupled": vtkAdaptiveVolumeMapper.DECOUPLED, "Reference": adaptivevolume.REFERENCE}
+CONTROLS = {"budget": vtkAdaptiveVolumeMapper.BUDGET, "paper": vtkAdaptiveVolumeMapper.PAPER}
+
 # Renders timed after one untimed warm-up: more of them when a render is quick.
 QUICK_RENDER_S = 0.25
 FRAMES_WHEN_QUICK = 5
@@ -69,11 +76,7 @@ FRAMES_WHEN_SLOW = 3
 # --- scenes ------------------------------------------------------------------------------------
 
 
-def marschner_lobb(size):
-    source = vtkMarschnerLobbSource()
-    source.SetSize(size)
-    source.Update()
-    return source.GetOutput()
+marschner_lobb = adaptivevolume.marschner_lobb
 
 
 def nifti(path):
@@ -136,8 +139,7 @@ def volume_property(preset, data):
     low, high = data.GetPointData().GetScalars().GetRange()
     prop = vtk.vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
-    if not vtkAdaptiveVolumePresets.Apply(preset, prop, low, high):
-        raise SystemExit("unknown preset %s" % preset)
+    adaptivevolume.apply_preset(preset, prop, low, high)
     return prop
 
 
@@ -196,20 +198,30 @@ def adaptive_configs(tolerances, tunings):
             for eps in tolerances]
 
 
-def configure(algorithm, config):
-    """Sets a config on the integrator or the mapper (the same methods on both)."""
-    if config.method == "Reference":
-        algorithm.SetIntegrationMethodToReference()
-        return
+def settings_of(config):
+    """A config as the integrators' settings by their VTK names."""
+    settings = {"IntegrationMethod": METHODS[config.method]}
     if config.method == "Riemann":
-        algorithm.SetIntegrationMethodToRiemann()
-        algorithm.SetRiemannStep(config.step)
-        algorithm.SetTolerance(FIXED_STEP_TOLERANCE)
-        return
-    getattr(algorithm, "SetIntegrationMethodTo" + config.method)()
-    getattr(algorithm, "SetErrorControlTo" + config.control.capitalize())()
-    configure_steps(algorithm, *TUNINGS[config.tuning])
-    algorithm.SetTolerance(config.tolerance)
+        settings.update(RiemannStep=config.step, Tolerance=FIXED_STEP_TOLERANCE)
+    elif config.method != "Reference":
+        h0, hmin, hmax = TUNINGS[config.tuning]
+        settings.update(ErrorControl=CONTROLS[config.control], InitialStep=h0, MinStep=hmin,
+                        MaxStep=hmax, Tolerance=config.tolerance)
+    return settings
+
+
+def configure(mapper, settings):
+    """The GL mapper with these settings and its defaults for the others, the steps widened
+    first so that no intermediate state is invalid."""
+    values = dict(MAPPER_DEFAULTS, **settings)
+    mapper.SetMinStep(min(values["MinStep"], mapper.GetMinStep()))
+    mapper.SetMaxStep(max(values["MaxStep"], mapper.GetMaxStep()))
+    for name in MAPPER_SETTINGS:
+        getattr(mapper, "Set" + name)(values[name])
+
+
+MAPPER_DEFAULTS = {name: getattr(vtkAdaptiveVolumeMapper(), "Get" + name)()
+                   for name in MAPPER_SETTINGS}
 
 
 # --- measuring ---------------------------------------------------------------------------------
@@ -229,20 +241,6 @@ def timed(render):
     return statistics.median(seconds), frames
 
 
-def rgba_image(rgba, width, height, evaluations=None):
-    """An image of premultiplied RGBA (numpy, pixels x 4) as the comparison class reads it."""
-    image = vtk.vtkImageData()
-    image.SetDimensions(width, height, 1)
-    array = numpy_to_vtk(np.ascontiguousarray(rgba, dtype=np.float32), deep=True)
-    array.SetName("RGBA")
-    image.GetPointData().SetScalars(array)
-    if evaluations is not None:
-        counts = numpy_to_vtk(np.ascontiguousarray(evaluations, dtype=np.int32), deep=True)
-        counts.SetName("Evaluations")
-        image.GetPointData().AddArray(counts)
-    return image
-
-
 @dataclass
 class Run:
     scene: str
@@ -257,22 +255,15 @@ class Run:
     errors: Dict[str, object] = field(default_factory=dict)
 
 
-def compare(run, reference_image, width, height):
+def compare(run, reference, covered):
     """Fills run.errors: per epsilon and channel the fraction of covered rays above it, and per
     channel the max and mean error, against the reference."""
-    comparison = vtkAdaptiveVolumeImageComparison()
-    image = rgba_image(run.rgba, width, height)
-    above = {}
-    for eps in TOLERANCES:
-        if not comparison.Compare(image, reference_image, eps):
-            raise RuntimeError("comparison failed for %s" % run.config.label)
-        above[eps] = [comparison.GetFractionAbove(c) for c in range(4)]
-    run.errors = {
-        "covered": comparison.GetCoveredPixels(),
-        "above": above,
-        "max": [comparison.GetMaxError(c) for c in range(4)],
-        "mean": [comparison.GetMeanError(c) for c in range(4)],
-    }
+    results = {eps: adaptivevolume.compare(run.rgba, reference, eps, covered)
+               for eps in TOLERANCES}
+    first = results[TOLERANCES[0]]
+    run.errors = {"covered": first["covered"],
+                  "above": {eps: r["above"] for eps, r in results.items()},
+                  "max": first["max"], "mean": first["mean"]}
 
 
 class Progress:
@@ -297,13 +288,39 @@ class Progress:
         sys.stderr.flush()
 
 
+# What drew a run, as the tables name it.
+CPU_PATH = "vtkAdaptiveVolumeIntegrator" if adaptivevolume.COMPILED else "adaptivevolume._core"
+GL_PATH = "vtkAdaptiveVolumeMapper"
+PEERS = (("vtkOpenGLGPUVolumeRayCastMapper", "GL"), ("vtkFixedPointVolumeRayCastMapper", "CPU"))
+
+
+def add_volume(renderer, mapper, prop):
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    adaptivevolume.attach(volume)
+    renderer.AddVolume(volume)
+    return volume
+
+
+def timed_cpu(integrator, camera, width, height, settings):
+    """The CPU path's image of these settings, and its median time."""
+    out = {}
+
+    def render():
+        out["image"] = integrator.render(camera, width, height, **settings)
+
+    seconds, frames = timed(render)
+    return out["image"], seconds, frames
+
+
 class Bench:
     """One render window for the whole run (Xlib may abort on a second one), a renderer per
     scene, and one volume per mapper so that the adaptive mapper's GLSL, installed on its
     volume's shader property, reaches no other mapper."""
 
-    def __init__(self, steps, tolerances, tunings):
-        self.steps, self.tolerances, self.tunings = steps, tolerances, tunings
+    def __init__(self, steps, tolerances, tunings, paths):
+        self.steps, self.tolerances, self.tunings, self.paths = steps, tolerances, tunings, paths
         self.window = vtk.vtkRenderWindow()
         self.window.SetMultiSamples(0)
         self.window.SetSize(16, 16)
@@ -311,9 +328,8 @@ class Bench:
         self.renderer_string = report.renderer_string(self.window)
 
     def runs_per_scene(self):
-        adaptive = len(adaptive_configs(self.tolerances, self.tunings))
-        fixed = len(self.steps)
-        return 1 + 2 * (fixed + adaptive) + 2 * fixed  # reference, our two paths, two peers
+        per_path = len(self.steps) + len(adaptive_configs(self.tolerances, self.tunings))
+        return 1 + len(self.paths) * (per_path + len(self.steps))  # the reference, each path
 
     def scene(self, scene, progress):
         data = scene.data()
@@ -331,106 +347,78 @@ class Bench:
         renderer.RemoveVolume(probe)
         camera = renderer.GetActiveCamera()
         width = height = scene.pixels
-
-        cpu = vtkAdaptiveVolumeIntegrator()
-        cpu.SetInputData(data)
-        cpu.SetVolumeProperty(prop)
-        cpu.SetCamera(camera)
-        cpu.SetOutputSize(width, height)
-
-        def integrate():
-            cpu.Modified()
-            cpu.Update()
+        cpu = ImageIntegrator(data, prop)
 
         def cpu_run(config):
-            configure(cpu, config)
-            seconds, frames = timed(integrate)
-            out = cpu.GetOutput().GetPointData()
-            rgba = vtk_to_numpy(out.GetArray("RGBA")).copy()
-            evaluations = vtk_to_numpy(out.GetArray("Evaluations")).copy()
-            run = Run(scene.name, "CPU", "vtkAdaptiveVolumeIntegrator", config, seconds, frames,
-                      rgba)
+            (rgba, evaluations, truncated), seconds, frames = timed_cpu(
+                cpu, camera, width, height, settings_of(config))
+            run = Run(scene.name, "CPU", CPU_PATH, config, seconds, frames, rgba)
             run.evaluations = float(evaluations[covered].mean()) if covered.any() else 0.0
-            run.truncated = int(cpu.GetLastTruncatedRays())
+            run.truncated = int(truncated)
             return run
 
         # The reference first: the covered rays are those it reports evaluations for.
-        configure(cpu, Config("Reference"))
-        integrate()
-        covered = vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray("Evaluations")) > 0
+        (reference_rgba, counted, _), _, _ = timed_cpu(cpu, camera, width, height,
+                                                       settings_of(Config("Reference")))
+        covered = counted > 0
         reference = cpu_run(Config("Reference"))
-        reference_image = rgba_image(reference.rgba, width, height,
-                                     vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray(
-                                         "Evaluations")))
         runs = [reference]
         progress.step("%s: reference" % scene.name)
 
         fixed = fixed_step_configs(self.steps)
         adaptive = adaptive_configs(self.tolerances, self.tunings)
-        for config in fixed + adaptive:
-            runs.append(cpu_run(config))
-            progress.step("%s: CPU %s" % (scene.name, config.label))
+        if "CPU" in self.paths:
+            for config in fixed + adaptive:
+                runs.append(cpu_run(config))
+                progress.step("%s: CPU %s" % (scene.name, config.label))
 
-        capture = vtkAdaptiveVolumeFloatCapture()
-        capture.SetRenderer(renderer)
-
-        def add_volume(mapper):
-            volume = vtk.vtkVolume()
-            volume.SetMapper(mapper)
-            volume.SetProperty(prop)
-            renderer.AddVolume(volume)
-            return volume
-
-        # Our GL mapper, a program at a time: its colour images and times first, then its
-        # evaluation counts (EvaluationOutput recompiles, so it is switched once per program).
-        mapper = vtkAdaptiveVolumeMapper()
-        mapper.SetInputData(data)
-        volume = add_volume(mapper)
-        programs = [fixed] + [adaptive[k:k + len(self.tolerances) * len(self.tunings)]
-                              for k in range(0, len(adaptive),
-                                             len(self.tolerances) * len(self.tunings))]
-        for program in programs:
-            batch = []
-            for config in program:
-                configure(mapper, config)
-                seconds, frames = timed(self.window.Render)
-                rgba = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA")).copy()
-                batch.append(Run(scene.name, "GL", "vtkAdaptiveVolumeMapper", config, seconds,
-                                 frames, rgba))
-                progress.step("%s: GL %s" % (scene.name, config.label))
-            mapper.EvaluationOutputOn()
-            for run in batch:
-                configure(mapper, run.config)
-                counts = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA"))
-                run.evaluations = float(counts[covered, 0].mean()) if covered.any() else 0.0
-                run.truncated = int((counts[:, 2] < 0).sum())
-            mapper.EvaluationOutputOff()
-            runs += batch
-        renderer.RemoveVolume(volume)
+        if "GL" in self.paths:
+            # Our GL mapper, a program at a time: its colour images and times first, then its
+            # evaluation counts (EvaluationOutput recompiles: switched once per program).
+            mapper = vtkAdaptiveVolumeMapper()
+            mapper.SetInputData(data)
+            volume = add_volume(renderer, mapper, prop)
+            group = len(self.tolerances) * len(self.tunings)
+            programs = [fixed] + [adaptive[k:k + group] for k in range(0, len(adaptive), group)]
+            for program in programs:
+                batch = []
+                for config in program:
+                    configure(mapper, settings_of(config))
+                    seconds, frames = timed(self.window.Render)
+                    batch.append(Run(scene.name, "GL", GL_PATH, config, seconds, frames,
+                                     capture_float(renderer)[0]))
+                    progress.step("%s: GL %s" % (scene.name, config.label))
+                mapper.EvaluationOutputOn()
+                for run in batch:
+                    configure(mapper, settings_of(run.config))
+                    counts = capture_float(renderer)[0]
+                    run.evaluations = float(counts[covered, 0].mean()) if covered.any() else 0.0
+                    run.truncated = int((counts[:, 2] < 0).sum())
+                mapper.EvaluationOutputOff()
+                runs += batch
+            renderer.RemoveVolume(volume)
 
         # The peers at the same steps, in world units.
-        for name, path, make in (("vtkOpenGLGPUVolumeRayCastMapper", "GL",
-                                  vtk.vtkOpenGLGPUVolumeRayCastMapper),
-                                 ("vtkFixedPointVolumeRayCastMapper", "CPU",
-                                  vtk.vtkFixedPointVolumeRayCastMapper)):
-            peer = make()
+        for name, path in PEERS:
+            if path not in self.paths:
+                continue
+            peer = getattr(vtk, name)()
             peer.SetInputData(data)
             peer.AutoAdjustSampleDistancesOff()
             peer.LockSampleDistanceToInputSpacingOff()
-            if hasattr(peer, "SetImageSampleDistance"):
-                peer.SetImageSampleDistance(1.0)
-            volume = add_volume(peer)
+            peer.SetImageSampleDistance(1.0)
+            volume = add_volume(renderer, peer, prop)
             for config in fixed:
                 peer.SetSampleDistance(config.step * spacing)
                 seconds, frames = timed(self.window.Render)
-                rgba = vtk_to_numpy(capture.Capture().GetPointData().GetArray("RGBA")).copy()
-                runs.append(Run(scene.name, path, name, config, seconds, frames, rgba))
+                runs.append(Run(scene.name, path, name, config, seconds, frames,
+                                capture_float(renderer)[0]))
                 progress.step("%s: %s %s" % (scene.name, name, config.label))
             renderer.RemoveVolume(volume)
             renderer.ReleaseGraphicsResources(self.window)
 
         for run in runs:
-            compare(run, reference_image, width, height)
+            compare(run, reference.rgba, covered)
         images = {"width": width, "height": height, "reference": reference.rgba}
         self.window.RemoveRenderer(renderer)
         return runs, images
@@ -453,6 +441,8 @@ CONVERGENCE = {
 CONVERGENCE_TUNING = (0.5, 0.1, 16.0)
 # Fixed-step series there stop rays only where T < this / 4: no termination error to speak of.
 CONVERGENCE_FIXED_TOLERANCE = 1e-9
+# The reference there: well below the float32 resolution of the images.
+CONVERGENCE_REFERENCE_TOLERANCE = 1e-10
 
 
 def convergence_count(quick):
@@ -481,56 +471,36 @@ def convergence(quick, progress):
         volume.GetMapper().SetInputData(data)
         renderer.AddVolume(volume)
         set_view(renderer, Scene("", "", None, "", (30.0, 20.0, True), pixels))
-        cpu = vtkAdaptiveVolumeIntegrator()
-        cpu.SetInputData(data)
-        cpu.SetVolumeProperty(prop)
-        cpu.SetCamera(renderer.GetActiveCamera())
-        cpu.SetOutputSize(pixels, pixels)
-        cpu.SetIntegrationMethodToReference()
-        cpu.SetReferenceTolerance(1e-10)
-        cpu.Update()
-        out = cpu.GetOutput().GetPointData()
-        reference = vtk_to_numpy(out.GetArray("RGBA")).copy()
-        covered = vtk_to_numpy(out.GetArray("Evaluations")) > 0
+        cpu = ImageIntegrator(data, prop)
+        camera = renderer.GetActiveCamera()
+        reference, counted, _ = cpu.render(camera, pixels, pixels,
+                                           IntegrationMethod=adaptivevolume.REFERENCE,
+                                           ReferenceTolerance=CONVERGENCE_REFERENCE_TOLERANCE)
+        covered = counted > 0
 
-        def measure(series, parameter):
-            cpu.Update()
-            out = cpu.GetOutput().GetPointData()
-            error = np.abs(vtk_to_numpy(out.GetArray("RGBA")) - reference)[covered].max(axis=1)
+        def measure(series, parameter, **settings):
+            rgba, evaluations, _ = cpu.render(camera, pixels, pixels, **settings)
+            error = np.abs(rgba - reference)[covered].max(axis=1)
             rows.append({"data": name, "series": series, "parameter": parameter,
-                         "evaluations": float(vtk_to_numpy(out.GetArray("Evaluations"))[covered]
-                                              .mean()),
+                         "evaluations": float(evaluations[covered].mean()),
                          "mean_error": float(error.mean()), "max_error": float(error.max())})
             progress.step("convergence: %s %s %g" % (name, series, parameter))
 
-        cpu.SetIntegrationMethodToRiemann()
-        cpu.SetTolerance(CONVERGENCE_FIXED_TOLERANCE)
         for placement in ("Midpoint", "Stock"):
-            getattr(cpu, "SetRiemannPlacementTo" + placement)()
             for h in riemann:
-                cpu.SetRiemannStep(h)
-                measure("Riemann " + placement.lower(), h)
-        cpu.SetRiemannPlacementToMidpoint()
-        cpu.SetIntegrationMethodToCoupled()
-        cpu.SetErrorControlToPaper()
+                measure("Riemann " + placement.lower(), h, IntegrationMethod=METHODS["Riemann"],
+                        RiemannPlacement=getattr(vtkAdaptiveVolumeMapper, placement.upper()),
+                        RiemannStep=h, Tolerance=CONVERGENCE_FIXED_TOLERANCE)
         for h in simpson:
-            configure_steps(cpu, h, h, h)
-            measure("Simpson fixed step", h)
-        cpu.SetErrorControlToBudget()
-        configure_steps(cpu, *CONVERGENCE_TUNING)
+            measure("Simpson fixed step", h, IntegrationMethod=METHODS["Coupled"],
+                    ErrorControl=CONTROLS["paper"], InitialStep=h, MinStep=h, MaxStep=h,
+                    Tolerance=CONVERGENCE_FIXED_TOLERANCE)
+        h0, hmin, hmax = CONVERGENCE_TUNING
         for eps in tolerances:
-            cpu.SetTolerance(eps)
-            measure("Coupled budget", eps)
+            measure("Coupled budget", eps, IntegrationMethod=METHODS["Coupled"],
+                    ErrorControl=CONTROLS["budget"], InitialStep=h0, MinStep=hmin, MaxStep=hmax,
+                    Tolerance=eps)
     return rows
-
-
-def configure_steps(algorithm, h0, hmin, hmax):
-    """Sets (h0, h_min, h_max), widening first so that no intermediate state is invalid."""
-    algorithm.SetMinStep(min(hmin, algorithm.GetMinStep()))
-    algorithm.SetMaxStep(max(hmax, algorithm.GetMaxStep()))
-    algorithm.SetInitialStep(h0)
-    algorithm.SetMinStep(hmin)
-    algorithm.SetMaxStep(hmax)
 
 
 # The cost study: volume sizes at a fixed image size, image sizes at a fixed volume size.
@@ -550,7 +520,7 @@ def cost_cases(quick):
 
 def cost_growth(quick, bench, progress):
     """Time and evaluations per ray of Riemann h = 0.5 and coupled (budget) epsilon = 0.005 on
-    both paths, against the volume size (image fixed) and the image size (volume fixed)."""
+    each path, against the volume size (image fixed) and the image size (volume fixed)."""
     rows = []
     for points, pixels in cost_cases(quick):
         scene = Scene("cost", "", lambda: marschner_lobb(points), "MarschnerLobbSmooth",
@@ -562,35 +532,25 @@ def cost_growth(quick, bench, progress):
         bench.window.AddRenderer(renderer)
         mapper = vtkAdaptiveVolumeMapper()
         mapper.SetInputData(data)
-        volume = vtk.vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(prop)
-        renderer.AddVolume(volume)
+        add_volume(renderer, mapper, prop)
         set_view(renderer, scene)
-        cpu = vtkAdaptiveVolumeIntegrator()
-        cpu.SetInputData(data)
-        cpu.SetVolumeProperty(prop)
-        cpu.SetCamera(renderer.GetActiveCamera())
-        cpu.SetOutputSize(pixels, pixels)
-
-        def integrate():
-            cpu.Modified()
-            cpu.Update()
-
-        capture = vtkAdaptiveVolumeFloatCapture()
-        capture.SetRenderer(renderer)
-        capture.SetMapper(mapper)
+        camera = renderer.GetActiveCamera()
+        cpu = ImageIntegrator(data, prop)
+        _, counted, _ = cpu.render(camera, pixels, pixels, IntegrationMethod=METHODS["Riemann"])
+        covered = counted > 0
         for config in COST_CONFIGS:
-            configure(cpu, config)
-            cpu_seconds, _ = timed(integrate)
-            evaluations = vtk_to_numpy(cpu.GetOutput().GetPointData().GetArray("Evaluations"))
-            configure(mapper, config)
-            gl_seconds, _ = timed(bench.window.Render)
-            counts = vtk_to_numpy(capture.Capture().GetPointData().GetArray("Evaluations"))
-            rows.append({"volume": points, "pixels": pixels, "method": config.label,
-                         "cpu_seconds": cpu_seconds, "gl_seconds": gl_seconds,
-                         "cpu_evaluations": float(evaluations[evaluations > 0].mean()),
-                         "gl_evaluations": float(counts[evaluations > 0].mean())})
+            row = {"volume": points, "pixels": pixels, "method": config.label}
+            if "CPU" in bench.paths:
+                (_, evaluations, _), seconds, _ = timed_cpu(cpu, camera, pixels, pixels,
+                                                            settings_of(config))
+                row.update(cpu_seconds=seconds,
+                           cpu_evaluations=float(evaluations[covered].mean()))
+            if "GL" in bench.paths:
+                configure(mapper, settings_of(config))
+                seconds, _ = timed(bench.window.Render)
+                counts = capture_float(renderer, mapper)[1]
+                row.update(gl_seconds=seconds, gl_evaluations=float(counts[covered].mean()))
+            rows.append(row)
             progress.step("cost: %d^3, %d^2, %s" % (points, pixels, config.label))
         renderer.ReleaseGraphicsResources(bench.window)
         bench.window.RemoveRenderer(renderer)
@@ -609,6 +569,9 @@ def main(argv=None):
     parser.add_argument("--readme", help="also write the results section into this README")
     parser.add_argument("--scenes", nargs="+", metavar="NAME",
                         help="only these scenes (default: all of the mode's)")
+    parser.add_argument("--paths", nargs="+", choices=PATHS, default=list(PATHS),
+                        help="the paths to measure, each with its peer (default: both; the "
+                             "reference is rendered in any case)")
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
 
@@ -616,7 +579,7 @@ def main(argv=None):
         steps, tolerances, tunings = (0.5, BASELINE_STEP), (0.005,), ("cpu",)
     else:
         steps, tolerances, tunings = RIEMANN_STEPS, TOLERANCES, tuple(TUNINGS)
-    bench = Bench(steps, tolerances, tunings)
+    bench = Bench(steps, tolerances, tunings, args.paths)
     scenes = default_scenes(args.quick)
     if args.scenes:
         unknown = set(args.scenes) - {s.name for s in scenes}
@@ -626,7 +589,9 @@ def main(argv=None):
         scenes = [s for s in scenes if s.name in args.scenes]
     started = time.strftime("%Y-%m-%d %H:%M %Z")
     wall = time.perf_counter()
-    progress = Progress(len(scenes) * bench.runs_per_scene() + convergence_count(args.quick)
+    measure_convergence = "CPU" in args.paths
+    progress = Progress(len(scenes) * bench.runs_per_scene()
+                        + (convergence_count(args.quick) if measure_convergence else 0)
                         + len(cost_cases(args.quick)) * len(COST_CONFIGS))
 
     runs, images = [], {}
@@ -634,7 +599,7 @@ def main(argv=None):
         scene_runs, scene_images = bench.scene(scene, progress)
         runs += scene_runs
         images[scene.name] = (scene, scene_images, scene_runs)
-    convergence_rows = convergence(args.quick, progress)
+    convergence_rows = convergence(args.quick, progress) if measure_convergence else []
     cost_rows = cost_growth(args.quick, bench, progress)
 
     machine = {
@@ -648,6 +613,8 @@ def main(argv=None):
         "renderer": bench.renderer_string,
         "seconds": time.perf_counter() - wall,
         "quick": args.quick,
+        "variant": "compiled" if adaptivevolume.COMPILED else "Python (PyPI's VTK)",
+        "paths": args.paths,
     }
     report.write_all(args.out, machine, runs, images, convergence_rows, cost_rows,
                      tolerances=TOLERANCES, table_tolerance=TABLE_TOLERANCE,

@@ -15,7 +15,7 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
 CHANNELS = "RGBA"
-OURS = {"CPU": "vtkAdaptiveVolumeIntegrator", "GL": "vtkAdaptiveVolumeMapper"}
+PATHS = ("CPU", "GL")
 PEERS = {"vtkOpenGLGPUVolumeRayCastMapper": "stock GL mapper",
          "vtkFixedPointVolumeRayCastMapper": "fixed-point CPU mapper"}
 # The README's section between these lines is the generated one.
@@ -54,6 +54,15 @@ def cpu_name():
 # --- one row per run ---------------------------------------------------------------------------
 
 
+def ours(run):
+    """A run of this project's paths, not a peer's."""
+    return run.renderer not in PEERS
+
+
+def paths_of(runs):
+    return [p for p in PATHS if any(r.path == p for r in runs)]
+
+
 def family(run):
     """The curve a run belongs to: its method, control and tuning on its renderer."""
     if run.renderer in PEERS:
@@ -81,7 +90,7 @@ def baseline_seconds(runs, baseline_step):
     """Per (scene, path): the time of our Riemann at the baseline step."""
     base = {}
     for r in runs:
-        if (r.renderer == OURS.get(r.path) and r.config.method == "Riemann"
+        if (ours(r) and r.config.method == "Riemann"
                 and r.config.step == baseline_step):
             base[(r.scene, r.path)] = r.seconds
     return base
@@ -110,6 +119,8 @@ def rows_of(runs, tolerances, baseline_step):
 
 
 def write_csv(path, rows):
+    if not rows:
+        return
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         writer.writeheader()
@@ -165,13 +176,13 @@ def equal_accuracy_table(runs, scenes, tolerances, kept_fraction):
              " fastest adaptive keeping ε: s | adaptive ÷ Riemann time |",
              "|---|---|---|---|---|---|---|---|---|"]
     for scene in scenes:
-        for path in ("CPU", "GL"):
+        for path in paths_of(runs):
             mine = [r for r in runs if r.scene == scene and r.path == path]
-            ours = [r for r in mine if r.renderer == OURS[path]]
-            riemann = [r for r in ours if r.config.method == "Riemann"]
+            own = [r for r in mine if ours(r)]
+            riemann = [r for r in own if r.config.method == "Riemann"]
             peers = [r for r in mine if r.renderer in PEERS]
             for eps in tolerances:
-                adaptive = [r for r in ours if r.config.tolerance == eps]
+                adaptive = [r for r in own if r.config.tolerance == eps]
                 if not adaptive:
                     continue
                 fixed = cheapest_keeping(riemann, eps, kept_fraction)
@@ -277,12 +288,19 @@ def convergence_tables(convergence_rows):
 
 
 def cost_table(cost_rows):
+    def seconds(r, key):
+        return fmt_seconds(r[key]) if key in r else "—"
+
+    def evaluations(r, key):
+        return "%.1f" % r[key] if key in r else "—"
+
     lines = ["| volume | image | method | CPU time (s) | CPU evaluations per ray | GL time (s) |"
              " GL evaluations per ray |", "|---|---|---|---|---|---|---|"]
     for r in cost_rows:
-        lines.append("| %d³ | %d² | %s | %s | %.1f | %s | %.1f |" % (
-            r["volume"], r["pixels"], r["method"], fmt_seconds(r["cpu_seconds"]),
-            r["cpu_evaluations"], fmt_seconds(r["gl_seconds"]), r["gl_evaluations"]))
+        lines.append("| %d³ | %d² | %s | %s | %s | %s | %s |" % (
+            r["volume"], r["pixels"], r["method"], seconds(r, "cpu_seconds"),
+            evaluations(r, "cpu_evaluations"), seconds(r, "gl_seconds"),
+            evaluations(r, "gl_evaluations")))
     return "\n".join(lines)
 
 
@@ -302,9 +320,11 @@ def style(name):
 
 
 def pareto_plot(path, runs, scenes, tolerances):
-    fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 3.4 * len(scenes)), squeeze=False)
+    paths = paths_of(runs)
+    fig, axes = plt.subplots(len(scenes), len(paths), figsize=(5.5 * len(paths), 3.4 * len(scenes)),
+                             squeeze=False)
     for row, scene in enumerate(scenes):
-        for col, where in enumerate(("CPU", "GL")):
+        for col, where in enumerate(paths):
             ax = axes[row][col]
             curves = {}
             for r in runs:
@@ -344,7 +364,7 @@ def heat_maps(path, scene, images, runs, table_tolerance):
               ("GL", "Coupled eps=0.005 budget (0.5, 0.1, 2)"),
               ("GL", "Coupled eps=0.005 budget (0.5, 0.4, 4)")]
     chosen = [r for where, label in wanted for r in runs
-              if r.path == where and r.renderer == OURS[where] and r.config.label == label]
+              if r.path == where and ours(r) and r.config.label == label]
     chosen += [r for r in runs if r.renderer in PEERS and r.config.step == 0.5]
     columns = HEAT_COLUMNS
     rows = -(-(len(chosen) + 1) // columns)
@@ -402,9 +422,10 @@ def convergence_plot(path, convergence_rows):
 
 
 def header(machine):
-    return ("`%s`, %s; %s, %d cores, %s; VTK %s; OpenGL renderer `%s`; %.0f s in all." % (
-        machine["command"], machine["date"], machine["cpu"], machine["cores"], machine["system"],
-        machine["vtk"], machine["renderer"], machine["seconds"]))
+    return ("`%s`, %s; %s, %d cores, %s; VTK %s (%s package); OpenGL renderer `%s`; %.0f s in "
+            "all." % (machine["command"], machine["date"], machine["cpu"], machine["cores"],
+                      machine["system"], machine["vtk"], machine["variant"], machine["renderer"],
+                      machine["seconds"]))
 
 
 def write_all(out, machine, runs, images, convergence_rows, cost_rows, tolerances,
@@ -419,7 +440,8 @@ def write_all(out, machine, runs, images, convergence_rows, cost_rows, tolerance
                    "cost": cost_rows}, f, indent=1)
 
     pareto_plot(os.path.join(out, "pareto.png"), runs, scenes, tolerances)
-    convergence_plot(os.path.join(out, "convergence.png"), convergence_rows)
+    if convergence_rows:
+        convergence_plot(os.path.join(out, "convergence.png"), convergence_rows)
     for name, (scene, scene_images, scene_runs) in images.items():
         heat_maps(os.path.join(out, "heatmaps-%s.png" % name), name, scene_images, scene_runs,
                   table_tolerance)
@@ -432,14 +454,14 @@ def write_all(out, machine, runs, images, convergence_rows, cost_rows, tolerance
              "medians after a warm-up; compare them within a path." % (100 * kept_fraction,
                                                                        table_tolerance),
              "", "## At equal accuracy", "", equal, "",
-             "## Convergence (CPU path)", "", "![convergence](convergence.png)", "",
-             convergence_tables(convergence_rows), "",
+             ] + (["## Convergence (CPU path)", "", "![convergence](convergence.png)", "",
+                   convergence_tables(convergence_rows), ""] if convergence_rows else []) + [
              "## How the cost grows (Marschner-Lobb, smooth)", "", cost_table(cost_rows), "",
              "## Time against error", "", "![pareto](pareto.png)", ""]
     for name, (scene, _, _) in images.items():
         parts += ["## %s: %s" % (name, scene.what), "",
                   "![heat maps](heatmaps-%s.png)" % name, ""]
-        for path in ("CPU", "GL"):
+        for path in paths_of(runs):
             parts += [paper_table(runs, name, path, table_tolerance, baseline_step), ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(parts))
@@ -450,7 +472,7 @@ def write_all(out, machine, runs, images, convergence_rows, cost_rows, tolerance
         for name in README_SCENES:
             if name in images:
                 tables += ["%s (%s), the paper's rows:" % (name, images[name][0].what), ""]
-                for path in ("CPU", "GL"):
+                for path in paths_of(runs):
                     tables += [paper_table(runs, name, path, table_tolerance, baseline_step,
                                            paper_rows), ""]
         summary = "\n".join(
@@ -460,10 +482,11 @@ def write_all(out, machine, runs, images, convergence_rows, cost_rows, tolerance
              "volume exceed it in any channel; times compare within a path):" % (
                  100 * kept_fraction), "", equal, ""] + tables
             + ["Time against error (max error over the rays, worst channel; grey lines: the "
-               "three ε):", "", "![pareto](%s/pareto.png)" % where, "",
-               "Convergence on the CPU path:", "", "![convergence](%s/convergence.png)" % where,
-               "", convergence_tables(convergence_rows), "", "Cost growth:", "",
-               cost_table(cost_rows), "", README_END])
+               "three ε):", "", "![pareto](%s/pareto.png)" % where, ""]
+            + (["Convergence on the CPU path:", "",
+                "![convergence](%s/convergence.png)" % where, "",
+                convergence_tables(convergence_rows), ""] if convergence_rows else [])
+            + ["Cost growth:", "", cost_table(cost_rows), "", README_END])
         with open(readme) as f:
             text = f.read()
         if README_BEGIN in text and README_END in text:

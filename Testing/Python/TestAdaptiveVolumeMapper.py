@@ -8,12 +8,13 @@ baseline images; checks, read back as float, that the coupled image agrees with 
 reference of the same view; and that VTK's shader template still has the tags the GLSL goes
 into. Arguments: the baseline directory and a temporary directory.
 """
+import gc
 import os
 import sys
 import unittest
 
 import numpy as np
-from vtkmodules.vtkCommonCore import VTK_OBJECT, vtkCommand, vtkVersion
+from vtkmodules.vtkCommonCore import VTK_OBJECT, vtkCommand, vtkVersion, vtkWeakReference
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -32,7 +33,7 @@ from adaptivevolume import vtkAdaptiveVolumeMapper
 BASELINES, TEMPORARY = (os.path.abspath(p) for p in sys.argv[1:3])
 THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
 FLOAT_AND_TABLE_FLOOR = 1e-3  # as the C++ tests (avrMapperTestScene.h)
-REFERENCE = 3  # IntegrationMethod of the CPU path's reference
+REFERENCE = adaptivevolume.REFERENCE
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"  # Debian's mricron-data
 HEAD_PIXELS = 48
 # What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
@@ -301,6 +302,39 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
                             - 1.0), 0.1)
 
+    def test_8_lifetime(self):
+        """A mapper whose Python references are all dropped still integrates (VTK keeps the
+        Python class's state), and is freed once its volume goes."""
+        renderer = vtkRenderer()
+
+        def make():
+            mapper = vtkAdaptiveVolumeMapper()
+            mapper.SetInputData(adaptivevolume.marschner_lobb(24))
+            volume = vtkVolume()
+            volume.SetMapper(mapper)
+            adaptivevolume.attach(volume)
+            volume.GetProperty().SetInterpolationTypeToLinear()
+            adaptivevolume.apply_preset("MarschnerLobbSmooth", volume.GetProperty())
+            renderer.AddVolume(volume)
+            weak = vtkWeakReference()
+            weak.Set(mapper)
+            return weak
+
+        weak = make()
+        gc.collect()
+        self.window.RemoveRenderer(self.renderer)
+        self.window.AddRenderer(renderer)
+        renderer.ResetCamera()
+        _, evaluations, _ = adaptivevolume.capture_float(renderer, weak.Get())
+        self.assertGreater(evaluations.max(), 0)
+        self.assertEqual(weak.Get().GetFallbackReason(), "")
+        renderer.RemoveAllViewProps()
+        renderer.ReleaseGraphicsResources(self.window)
+        self.window.RemoveRenderer(renderer)
+        self.window.AddRenderer(self.renderer)
+        gc.collect()
+        self.assertIsNone(weak.Get())
+
     def test_6_cpu_closed_form(self):
         """The CPU path on a constant slab, seen along x: every method gives
         alpha = 1 - (1 - a)^(L / u) and colour C * alpha."""
@@ -326,7 +360,8 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         camera.SetClippingRange(1.0, 30.0)
         alpha = 1.0 - 0.5 ** (7.0 / 2.0)
         expected = np.array([1.0, 0.5, 0.25, 1.0]) * alpha
-        for method in (0, 1, 2, REFERENCE):  # Riemann, Coupled, Decoupled, Reference
+        m = vtkAdaptiveVolumeMapper
+        for method in (m.RIEMANN, m.COUPLED, m.DECOUPLED, REFERENCE):
             rgba, evaluations, truncated = adaptivevolume.integrate_image(
                 image, prop, camera, 16, 16, IntegrationMethod=method)
             self.assertTrue((evaluations > 0).all(), method)

@@ -3,8 +3,9 @@
 # version in AVR_PYPI_VTK_VERSIONS: vtk and numpy installed once per machine (a venv in
 # AVR_PYPI_VENVS, ~110-140 MB each), a fresh venv per run that sees them through a .pth file,
 # the package's wheel built from this checkout and installed into it, then the Python tests
-# against the C++ tests' baselines and the README's examples. Called by Testing/run-tests.sh
-# after Module/setup.sh (which installs libosmesa6, python3-venv and GLM).
+# against the C++ tests' baselines, the README's examples and the benchmark's quick mode.
+# Called by Testing/run-tests.sh after Module/setup.sh (which installs libosmesa6, python3-venv
+# and GLM).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 versions=${AVR_PYPI_VTK_VERSIONS:-9.5.2 9.7.2}
@@ -43,5 +44,8 @@ for version in $versions; do
   (cd "$temporary" && "${osmesa[@]}" "$root/Examples/Python/five_lines.py" &&
     "${osmesa[@]}" "$root/Examples/Python/render_volume.py" head.png)
   test -s "$temporary/volume.png" && test -s "$temporary/head.png"
+  echo "-- the benchmark's quick mode on vtk $version (OSMesa)"
+  (cd "$temporary" && "${osmesa[@]}" "$root/Testing/Benchmarks/TestBenchmarkQuick.py" \
+    "$temporary/benchmark-$version")
 done
 echo "-- the Python package passed on vtk $versions (OSMesa)"
