@@ -163,15 +163,22 @@ def paper_table(runs, scene, path, table_tolerance, baseline_step, keep=lambda r
     return "\n".join(lines)
 
 
-def cheapest_keeping(candidates, eps, kept_fraction):
+def coarsest_keeping(candidates, eps, kept_fraction):
+    """The fixed-step run with the largest step that keeps eps (its cost is the fewest
+    evaluations; times of neighbouring steps are within noise of each other)."""
+    kept = [r for r in candidates if worst_above(r, eps) <= kept_fraction]
+    return max(kept, key=lambda r: r.config.step) if kept else None
+
+
+def fastest_keeping(candidates, eps, kept_fraction):
     kept = [r for r in candidates if worst_above(r, eps) <= kept_fraction]
     return min(kept, key=lambda r: r.seconds) if kept else None
 
 
 def equal_accuracy_table(runs, scenes, tolerances, kept_fraction):
-    """Per scene, path and epsilon: the cheapest fixed-step render that keeps epsilon against
+    """Per scene, path and epsilon: the coarsest fixed-step render that keeps epsilon against
     what the adaptive methods cost at that epsilon."""
-    lines = ["| scene | path | ε | cheapest Riemann keeping ε: h, s (evals) | cheapest peer keeping"
+    lines = ["| scene | path | ε | coarsest Riemann keeping ε: h, s (evals) | coarsest peer keeping"
              " ε: h, s | coupled budget: rays > ε %, s (evals) | coupled paper: rays > ε %, s |"
              " fastest adaptive keeping ε: s | adaptive ÷ Riemann time |",
              "|---|---|---|---|---|---|---|---|---|"]
@@ -185,9 +192,9 @@ def equal_accuracy_table(runs, scenes, tolerances, kept_fraction):
                 adaptive = [r for r in own if r.config.tolerance == eps]
                 if not adaptive:
                     continue
-                fixed = cheapest_keeping(riemann, eps, kept_fraction)
-                peer = cheapest_keeping(peers, eps, kept_fraction)
-                best = cheapest_keeping(adaptive, eps, kept_fraction)
+                fixed = coarsest_keeping(riemann, eps, kept_fraction)
+                peer = coarsest_keeping(peers, eps, kept_fraction)
+                best = fastest_keeping(adaptive, eps, kept_fraction)
 
                 def pick(method, control):
                     found = [r for r in adaptive if r.config.method == method
