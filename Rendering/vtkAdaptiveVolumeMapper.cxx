@@ -30,9 +30,6 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
-#include <vector>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
@@ -163,9 +160,16 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   {
     return true;
   }
-  // 8-bit textures are normalised by GL as k / 255 (unsigned) and k / 127 (signed).
-  const int type = in.Integrated->GetScalarType();
-  const double texelUnit = type == VTK_UNSIGNED_CHAR ? 255.0 : type == VTK_SIGNED_CHAR ? 127.0 : 0.0;
+  double texelUnit = 0.0; // GL's normalisation of 8-bit texels, which the shader corrects
+  switch (in.Integrated->GetScalarType())
+  {
+    case VTK_UNSIGNED_CHAR:
+      texelUnit = avr::UnsignedByteTexelUnit;
+      break;
+    case VTK_SIGNED_CHAR:
+      texelUnit = avr::SignedByteTexelUnit;
+      break;
+  }
   in.Tables = avr::MakeShaderTables(in.Model.GetField(), in.Model.GetTransfer(),
     in.Model.GetScalarRange(), texelUnit, property->GetScalarOpacityUnitDistance(0));
   const glm::ivec3& blocks = in.Tables.BlockCount;

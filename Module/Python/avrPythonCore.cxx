@@ -228,6 +228,8 @@ PYBIND11_MODULE(_core, m)
   m.attr("MIDPOINT") = static_cast<int>(avr::RiemannPlacement::Midpoint);
   m.attr("STOCK") = static_cast<int>(avr::RiemannPlacement::Stock);
   m.attr("ALPHA_MAX") = AVR_ALPHA_MAX;
+  m.attr("UNSIGNED_BYTE_TEXEL_UNIT") = avr::UnsignedByteTexelUnit;
+  m.attr("SIGNED_BYTE_TEXEL_UNIT") = avr::SignedByteTexelUnit;
   m.attr("MAX_BREAKPOINTS") = avr::ShaderMaxBreakpoints;
 
   py::class_<ImageScene>(m, "ImageScene",

@@ -7,7 +7,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from . import _core
 
 # GL normalises 8-bit integer texels by these (VTK 9 reads them as k / 256: the GLSL corrects).
-TEXEL_UNITS = {np.dtype(np.uint8): 255.0, np.dtype(np.int8): 127.0}
+TEXEL_UNITS = {np.dtype(np.uint8): _core.UNSIGNED_BYTE_TEXEL_UNIT,
+               np.dtype(np.int8): _core.SIGNED_BYTE_TEXEL_UNIT}
 
 
 def read_field(image):

@@ -78,8 +78,7 @@ ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& trans
     t.Breakpoints.push_back(toTable(b));
   }
   t.BreakpointCount = static_cast<int>(t.Breakpoints.size());
-  t.Breakpoints.resize(std::max<size_t>(t.Breakpoints.size(), ShaderBreakpointSlots), NoBreakpoint);
-  t.Breakpoints.resize(ShaderBreakpointSlots);
+  t.Breakpoints.resize(ShaderBreakpointSlots, NoBreakpoint); // padded, or cut (see the count)
   t.TexelMap[0] = static_cast<float>(texelUnit / span);
   t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
   t.TauMax = -std::log1p(-AVR_ALPHA_MAX) / unitDistance;

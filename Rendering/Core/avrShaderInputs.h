@@ -19,6 +19,11 @@ namespace avr
 constexpr int ShaderBreakpointSlots = 64;
 constexpr int ShaderMaxBreakpoints = ShaderBreakpointSlots - 1;
 
+/// What GL normalises an 8-bit integer texel by (k / 255 unsigned, k / 127 signed); VTK 9
+/// reads such texels as k / 256, and the shader corrects that (avr_texelMap).
+constexpr double UnsignedByteTexelUnit = 255.0;
+constexpr double SignedByteTexelUnit = 127.0;
+
 /// What chooses the GLSL that is compiled (everything else is a uniform).
 struct ShaderSwitches
 {
@@ -55,8 +60,7 @@ struct ShaderTables
 };
 
 /// \p range is the data range VTK's tables span; \p texelUnit the value GL normalises an
-/// integer texel by (255 for 8-bit unsigned, 127 for signed, 0 for other types: VTK 9 reads
-/// 8-bit texels as k / 256, and the shader corrects that).
+/// integer texel by (one of the two above for 8-bit data, 0 for other types).
 ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& transfer,
   const double range[2], double texelUnit, double unitDistance);
 
