@@ -49,20 +49,27 @@ TAG_MARKERS = {
 }
 
 
-def geometry_scene(window, renderer):
-    """The scene of TestAdaptiveVolumeMapperGeometry.cxx, step for step."""
-    data = adaptivevolume.marschner_lobb(64)
+def adaptive_volume(data, preset):
+    """An adaptive mapper on data, in a volume with a linear-interpolation property carrying a
+    preset over the data's range: (property, mapper, volume)."""
     low, high = data.GetPointData().GetScalars().GetRange()
     prop = vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
-    adaptivevolume.apply_preset("MarschnerLobbSmooth", prop, low, high)
-    prop.SetScalarOpacityUnitDistance(16.0)
+    adaptivevolume.apply_preset(preset, prop, low, high)
     mapper = vtkAdaptiveVolumeMapper()
     mapper.SetInputData(data)
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
     adaptivevolume.attach(volume)
+    return prop, mapper, volume
+
+
+def geometry_scene(window, renderer):
+    """The scene of TestAdaptiveVolumeMapperGeometry.cxx, step for step."""
+    data = adaptivevolume.marschner_lobb(64)
+    prop, mapper, volume = adaptive_volume(data, "MarschnerLobbSmooth")
+    prop.SetScalarOpacityUnitDistance(16.0)
     renderer.SetBackground(0, 0, 0)
     renderer.AddVolume(volume)
 
@@ -258,15 +265,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         reader.SetFileName(HEAD)
         reader.Update()
         head = reader.GetOutput()
-        prop = vtkVolumeProperty()
-        prop.SetInterpolationTypeToLinear()
-        adaptivevolume.apply_preset("MRIHead", prop, *head.GetPointData().GetScalars().GetRange())
-        mapper = vtkAdaptiveVolumeMapper()
-        mapper.SetInputData(head)
-        volume = vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(prop)
-        adaptivevolume.attach(volume)
+        prop, mapper, volume = adaptive_volume(head, "MRIHead")
         renderer = vtkRenderer()
         renderer.AddVolume(volume)
         self.window.RemoveRenderer(self.renderer)
@@ -308,13 +307,8 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         renderer = vtkRenderer()
 
         def make():
-            mapper = vtkAdaptiveVolumeMapper()
-            mapper.SetInputData(adaptivevolume.marschner_lobb(24))
-            volume = vtkVolume()
-            volume.SetMapper(mapper)
-            adaptivevolume.attach(volume)
-            volume.GetProperty().SetInterpolationTypeToLinear()
-            adaptivevolume.apply_preset("MarschnerLobbSmooth", volume.GetProperty())
+            _, mapper, volume = adaptive_volume(adaptivevolume.marschner_lobb(24),
+                                                "MarschnerLobbSmooth")
             renderer.AddVolume(volume)
             weak = vtkWeakReference()
             weak.Set(mapper)
