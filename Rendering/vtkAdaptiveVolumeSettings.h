@@ -38,12 +38,12 @@ avr::Settings ReadSettings(T* self, double voxel)
   s.Control = static_cast<avr::ErrorControl>(self->GetErrorControl());
   s.Placement = static_cast<avr::RiemannPlacement>(self->GetRiemannPlacement());
   s.Tolerance = self->GetTolerance();
-  s.InitialStep = self->GetInitialStep() * voxel;
-  s.MinStep = self->GetMinStep() * voxel;
-  s.MaxStep = self->GetMaxStep() * voxel;
-  s.RiemannStep = self->GetRiemannStep() * voxel;
+  s.InitialStep = self->GetInitialStep();
+  s.MinStep = self->GetMinStep();
+  s.MaxStep = self->GetMaxStep();
+  s.RiemannStep = self->GetRiemannStep();
   s.MaxStepsPerRay = self->GetMaxStepsPerRay();
-  return s;
+  return avr::InWorldLengths(s, voxel);
 }
 
 template <class T>

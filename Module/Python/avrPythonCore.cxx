@@ -114,11 +114,7 @@ avr::Settings MakeSettings(const py::dict& d, double voxel)
   get("RiemannStep", s.RiemannStep);
   get("ReferenceTolerance", s.ReferenceTolerance);
   get("MaxStepsPerRay", s.MaxStepsPerRay);
-  s.InitialStep *= voxel;
-  s.MinStep *= voxel;
-  s.MaxStep *= voxel;
-  s.RiemannStep *= voxel;
-  return s;
+  return avr::InWorldLengths(s, voxel);
 }
 
 // A volume and its transfer functions in the core's form, kept between images.

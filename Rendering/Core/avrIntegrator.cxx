@@ -412,6 +412,16 @@ const char* PlacementName(RiemannPlacement placement)
 }
 
 //------------------------------------------------------------------------------
+Settings InWorldLengths(Settings s, double voxel)
+{
+  s.InitialStep *= voxel;
+  s.MinStep *= voxel;
+  s.MaxStep *= voxel;
+  s.RiemannStep *= voxel;
+  return s;
+}
+
+//------------------------------------------------------------------------------
 std::string Validate(const Settings& s)
 {
   std::ostringstream why;

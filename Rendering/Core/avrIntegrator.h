@@ -54,6 +54,10 @@ const char* MethodName(Method method);
 const char* ErrorControlName(ErrorControl control);
 const char* PlacementName(RiemannPlacement placement);
 
+/// Settings given in voxel units (as the VTK classes take them) in world lengths: the step
+/// lengths times \p voxel, the smallest spacing.
+Settings InWorldLengths(Settings voxelUnits, double voxel);
+
 /// Empty when the settings are usable, else what is wrong with them.
 std::string Validate(const Settings& settings);
 
