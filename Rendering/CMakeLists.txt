@@ -15,8 +15,9 @@ set(private_headers
 
 # The mapper's GLSL, and the constants it shares with the core, as C strings.
 set(shader_files
-  Shaders/avrAdaptive.glsl
+  Shaders/avrBudget.glsl
   Shaders/avrModel.glsl
+  Shaders/avrPaper.glsl
   Shaders/avrRayCast.glsl
   Shaders/avrRiemann.glsl
   Core/avrConstants.h)

@@ -7,9 +7,10 @@
 #include "vtkAdaptiveVolumeSettings.h"
 
 // The GLSL, encoded at build time from Rendering/Shaders and avrConstants.h.
-#include "avrAdaptiveFS.h"
+#include "avrBudgetFS.h"
 #include "avrConstantsFS.h"
 #include "avrModelFS.h"
+#include "avrPaperFS.h"
 #include "avrRayCastFS.h"
 #include "avrRiemannFS.h"
 
@@ -45,13 +46,15 @@ const char* const ImplementationTag = "//VTK::Shading::Impl";
 struct vtkAdaptiveVolumeMapper::vtkInternals
 {
   vtkAdaptiveVolumeModel Model;
-  vtkNew<vtkTextureObject> Blocks; // RGBA32F: Tables.Blocks
-  int BlocksFieldVersion = -1;
-  int BlocksTransferVersion = -1;
+  vtkNew<vtkTextureObject> Blocks;   // RGBA32F 3D: Tables.Blocks
+  vtkNew<vtkTextureObject> Transfer; // RGBA32F 2D: Tables.Transfer
+  int TablesFieldVersion = -1;
+  int TablesTransferVersion = -1;
   avr::ShaderTables Tables;
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;               // the switches of what is installed there
+  std::string ToleranceWarning;            // the last one given (once per tolerance)
   bool Active = false;                     // this frame renders with our GLSL
   bool UniformsSet = false;                // the bound program got our uniforms this pass
   int Frame = 0;                           // counts GPURender calls: see avr_frame
@@ -81,9 +84,15 @@ vtkAdaptiveVolumeMapper::~vtkAdaptiveVolumeMapper()
 }
 
 //------------------------------------------------------------------------------
-int vtkAdaptiveVolumeMapper::GetMaxBreakpoints()
+int vtkAdaptiveVolumeMapper::GetMaxPieces()
 {
-  return avr::ShaderMaxBreakpoints;
+  return avr::ShaderMaxPieces;
+}
+
+//------------------------------------------------------------------------------
+double vtkAdaptiveVolumeMapper::GetMinTolerance()
+{
+  return avr::ShaderMinTolerance;
 }
 
 //------------------------------------------------------------------------------
@@ -155,8 +164,8 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   {
     return false;
   }
-  if (in.BlocksFieldVersion == in.Model.GetFieldVersion() &&
-    in.BlocksTransferVersion == in.Model.GetTransferVersion() && in.Blocks->GetHandle() != 0)
+  if (in.TablesFieldVersion == in.Model.GetFieldVersion() &&
+    in.TablesTransferVersion == in.Model.GetTransferVersion() && in.Blocks->GetHandle() != 0)
   {
     return true;
   }
@@ -170,13 +179,17 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
       texelUnit = avr::SignedByteTexelUnit;
       break;
   }
-  in.Tables = avr::MakeShaderTables(in.Model.GetField(), in.Model.GetTransfer(),
-    in.Model.GetScalarRange(), texelUnit, property->GetScalarOpacityUnitDistance(0));
+  in.Tables = avr::MakeShaderTables(in.Model.GetScene(), in.Model.GetScalarRange(), texelUnit,
+    property->GetScalarOpacityUnitDistance(0));
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  for (vtkTextureObject* texture : { in.Blocks.Get(), in.Transfer.Get() })
+  {
+    texture->SetContext(window);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  }
   const glm::ivec3& blocks = in.Tables.BlockCount;
-  in.Blocks->SetContext(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()));
-  in.Blocks->SetWrapS(vtkTextureObject::ClampToEdge);
-  in.Blocks->SetWrapT(vtkTextureObject::ClampToEdge);
-  in.Blocks->SetWrapR(vtkTextureObject::ClampToEdge);
   if (!in.Blocks->Create3DFromRaw(
         blocks.x, blocks.y, blocks.z, 4, VTK_FLOAT, in.Tables.Blocks.data()))
   {
@@ -184,8 +197,16 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
                   << blocks.z << " min-max block texture.");
     return false;
   }
-  in.BlocksFieldVersion = in.Model.GetFieldVersion();
-  in.BlocksTransferVersion = in.Model.GetTransferVersion();
+  const int rows = 1 << in.Tables.PieceSearchSteps;
+  if (!in.Transfer->Create2DFromRaw(
+        avr::ShaderPieceTexels, rows, 4, VTK_FLOAT, in.Tables.Transfer.data()))
+  {
+    vtkErrorMacro(<< "Could not create the " << avr::ShaderPieceTexels << " x " << rows
+                  << " transfer-function texture.");
+    return false;
+  }
+  in.TablesFieldVersion = in.Model.GetFieldVersion();
+  in.TablesTransferVersion = in.Model.GetTransferVersion();
   return true;
 }
 
@@ -201,13 +222,14 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   switches.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   switches.ExactInterpolation = this->ExactInterpolation;
   switches.EvaluationOutput = this->EvaluationOutput;
+  switches.PieceSearchSteps = in.Tables.PieceSearchSteps;
   const std::string defines = avr::ShaderDefines(switches);
   if (in.ShaderVolume == vol && in.ShaderDefines == defines)
   {
     return; // unchanged: no rebuild
   }
   const std::string declarations = avr::ShaderDeclarations(
-    switches, { avrConstantsFS, avrModelFS, avrRiemannFS, avrAdaptiveFS, avrRayCastFS });
+    switches, { avrConstantsFS, avrModelFS, avrRiemannFS, avrPaperFS, avrBudgetFS, avrRayCastFS });
   if (in.ShaderVolume && in.ShaderVolume != vol)
   {
     this->RemoveShader(in.ShaderVolume);
@@ -355,15 +377,20 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "Invalid settings: " << invalid);
     return;
   }
+  const std::string clamped = avr::ShaderToleranceWarning(this->Tolerance);
+  if (!clamped.empty() && clamped != in.ToleranceWarning)
+  {
+    vtkWarningMacro(<< clamped);
+  }
+  in.ToleranceWarning = clamped;
   if (!this->UpdateSceneTextures(ren, vol))
   {
     return;
   }
-  if (in.Tables.BreakpointCount > avr::ShaderMaxBreakpoints)
+  if (in.Tables.PieceCount > avr::ShaderMaxPieces)
   {
     this->RenderStock(ren, vol,
-      "transfer functions with more than " + std::to_string(avr::ShaderMaxBreakpoints) +
-        " breakpoints");
+      "transfer functions of more than " + std::to_string(avr::ShaderMaxPieces) + " pieces");
     return;
   }
   this->FallbackReason.clear();
@@ -376,6 +403,7 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   in.Frame = in.Frame % VTK_INT_MAX + 1;
   vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi("avr_frame", in.Frame);
   in.Blocks->Activate();
+  in.Transfer->Activate();
   this->Superclass::GPURender(ren, vol);
   if (!in.UniformsSet)
   {
@@ -383,6 +411,7 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     // uniforms, and the shader drew nothing; bound again, the program gets them and draws.
     this->Superclass::GPURender(ren, vol);
   }
+  in.Transfer->Deactivate();
   in.Blocks->Deactivate();
   in.Active = false;
 }
@@ -398,6 +427,7 @@ void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, v
   }
   program->SetUniformi("avr_uniformsFrame", in.Frame);
   program->SetUniformi("avr_blocks", in.Blocks->GetTextureUnit());
+  program->SetUniformi("avr_transfer", in.Transfer->GetTextureUnit());
   for (const avr::ShaderUniform& u :
     avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables))
   {
@@ -425,7 +455,8 @@ void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, v
 void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Blocks->ReleaseGraphicsResources(window);
-  this->Internals->BlocksFieldVersion = -1;
+  this->Internals->Transfer->ReleaseGraphicsResources(window);
+  this->Internals->TablesFieldVersion = -1;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

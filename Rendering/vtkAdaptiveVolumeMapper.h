@@ -28,8 +28,10 @@
  *
  * What this integrator does not model falls back to the stock ray caster with one warning:
  * blend modes other than composite, more than one component, shading, gradient opacity and 2D
- * transfer functions, cropping, masks, oriented images, and transfer functions with more than
- * GetMaxBreakpoints() breakpoints. Clipping planes are honoured: each ray integrates the
+ * transfer functions, cropping, masks, oriented images, and transfer functions of more than
+ * GetMaxPieces() pieces (linear pieces between the nodes of either function: at least 1,024
+ * nodes each). The shader evaluates the transfer functions from their nodes, exactly as the CPU
+ * path does, not from VTK's tables. Clipping planes are honoured: each ray integrates the
  * segment VTK's ray set-up leaves between them (and between the volume's box, the near plane
  * and opaque geometry).
  *
@@ -154,8 +156,12 @@ public:
   vtkBooleanMacro(EvaluationOutput, bool);
   ///@}
 
-  /// The most transfer-function breakpoints the GPU guard takes (a uniform array's size).
-  static int GetMaxBreakpoints();
+  /// The most transfer-function pieces the shader takes (its search is written out).
+  static int GetMaxPieces();
+
+  /// The smallest tolerance the shader keeps in float: a smaller Tolerance is raised to it,
+  /// with a warning.
+  static double GetMinTolerance();
 
   /**
    * Why the last render used the stock ray caster; empty when it used this integrator.

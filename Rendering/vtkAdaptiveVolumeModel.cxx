@@ -107,6 +107,7 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkO
   this->FieldNearest = nearest;
   this->FieldValid = true;
   ++this->FieldVersion;
+  this->UpdateIndex();
   return true;
 }
 
@@ -155,5 +156,15 @@ bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* rep
   this->TransferTime = p->GetMTime();
   this->TransferValid = true;
   ++this->TransferVersion;
+  this->UpdateIndex();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeModel::UpdateIndex()
+{
+  if (this->FieldValid && this->TransferValid)
+  {
+    this->Index.Build(this->Field, this->Transfer);
+  }
 }

@@ -30,7 +30,7 @@ public:
 
   const avr::Volume& GetField() const { return this->Field; }
   const avr::TransferFunction& GetTransfer() const { return this->Transfer; }
-  avr::Scene GetScene() const { return avr::Scene{ &this->Field, &this->Transfer }; }
+  avr::Scene GetScene() const { return avr::Scene{ &this->Field, &this->Transfer, &this->Index }; }
 
   /// Range of the input scalars (finite values only), as VTK's tables span it.
   const double* GetScalarRange() const { return this->ScalarRange; }
@@ -40,8 +40,11 @@ public:
   int GetTransferVersion() const { return this->TransferVersion; }
 
 private:
+  void UpdateIndex(); // once both the field and the transfer functions are valid
+
   avr::Volume Field;
   avr::TransferFunction Transfer;
+  avr::SceneIndex Index; // of Field and Transfer, rebuilt with either
   double ScalarRange[2] = { 0.0, 0.0 };
   vtkImageData* FieldSource = nullptr; // identity of the cached input (not owned)
   vtkMTimeType FieldTime = 0;

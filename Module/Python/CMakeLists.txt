@@ -20,8 +20,9 @@ install(TARGETS _core DESTINATION "${package_dir}")
 file(GLOB package_files "${avr_root}/Module/adaptivevolume/*.py")
 install(FILES ${package_files} DESTINATION "${package_dir}")
 install(FILES
-  "${avr_root}/Rendering/Shaders/avrAdaptive.glsl"
+  "${avr_root}/Rendering/Shaders/avrBudget.glsl"
   "${avr_root}/Rendering/Shaders/avrModel.glsl"
+  "${avr_root}/Rendering/Shaders/avrPaper.glsl"
   "${avr_root}/Rendering/Shaders/avrRayCast.glsl"
   "${avr_root}/Rendering/Shaders/avrRiemann.glsl"
   "${avr_root}/Rendering/Core/avrConstants.h"

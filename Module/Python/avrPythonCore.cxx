@@ -117,11 +117,19 @@ avr::Settings MakeSettings(const py::dict& d, double voxel)
   return avr::InWorldLengths(s, voxel);
 }
 
-// A volume and its transfer functions in the core's form, kept between images.
+// A volume and its transfer functions in the core's form, and their index, kept between
+// images.
 struct ImageScene
 {
+  ImageScene(avr::Volume field, avr::TransferFunction transfer)
+    : Field(std::move(field))
+    , Transfer(std::move(transfer))
+  {
+    this->Index.Build(this->Field, this->Transfer);
+  }
   avr::Volume Field;
   avr::TransferFunction Transfer;
+  avr::SceneIndex Index;
 };
 
 // One ray per pixel centre of a width x height image, rows shared among the cores.
@@ -156,7 +164,7 @@ py::tuple IntegrateImage(
   py::array_t<int> evaluations({ height, width });
   float* colorOut = rgba.mutable_data();
   int* countOut = evaluations.mutable_data();
-  const avr::Scene scene{ &image.Field, &image.Transfer };
+  const avr::Scene scene{ &image.Field, &image.Transfer, &image.Index };
   std::atomic<int> nextRow(0);
   std::atomic<long long> truncated(0);
   {
@@ -226,7 +234,9 @@ PYBIND11_MODULE(_core, m)
   m.attr("ALPHA_MAX") = AVR_ALPHA_MAX;
   m.attr("UNSIGNED_BYTE_TEXEL_UNIT") = avr::UnsignedByteTexelUnit;
   m.attr("SIGNED_BYTE_TEXEL_UNIT") = avr::SignedByteTexelUnit;
-  m.attr("MAX_BREAKPOINTS") = avr::ShaderMaxBreakpoints;
+  m.attr("MAX_PIECES") = avr::ShaderMaxPieces;
+  m.attr("MIN_TOLERANCE") = avr::ShaderMinTolerance;
+  m.attr("PIECE_TEXELS") = avr::ShaderPieceTexels;
 
   py::class_<ImageScene>(m, "ImageScene",
     "A volume (scalars (nz, ny, nx) in VTK's point order) and its piecewise-linear transfer "
@@ -234,8 +244,8 @@ PYBIND11_MODULE(_core, m)
     .def(py::init([](Doubles scalars, const std::vector<double>& origin,
                     const std::vector<double>& spacing, bool nearest, Doubles opacity,
                     bool clampOpacity, Doubles color, bool clampColor, double unitDistance) {
-      return ImageScene{ MakeVolume(scalars, origin, spacing, nearest),
-        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance) };
+      return ImageScene(MakeVolume(scalars, origin, spacing, nearest),
+        MakeTransfer(opacity, clampOpacity, color, clampColor, unitDistance));
     }),
       py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
       py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
@@ -247,7 +257,7 @@ PYBIND11_MODULE(_core, m)
       "rays).");
 
   py::class_<ShaderScene>(m, "ShaderScene",
-    "The block grid, breakpoints and texel mapping the GLSL integrator reads.")
+    "The block grid, transfer-function pieces and texel mapping the GLSL integrator reads.")
     .def(py::init([](const ImageScene& image, const std::vector<double>& range,
                     double texelUnit, double unitDistance) {
       if (range.size() != 2)
@@ -255,7 +265,8 @@ PYBIND11_MODULE(_core, m)
         throw std::invalid_argument("range needs 2 values");
       }
       return ShaderScene{ avr::MakeShaderTables(
-        image.Field, image.Transfer, range.data(), texelUnit, unitDistance) };
+        avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), texelUnit,
+        unitDistance) };
     }),
       py::arg("scene"), py::arg("range"), py::arg("texel_unit"), py::arg("unit_distance"))
     .def_property_readonly("block_count",
@@ -270,7 +281,16 @@ PYBIND11_MODULE(_core, m)
         std::copy(s.Tables.Blocks.begin(), s.Tables.Blocks.end(), out.mutable_data());
         return out;
       })
-    .def_property_readonly("breakpoint_count", [](const ShaderScene& s) { return s.Tables.BreakpointCount; })
+    .def_property_readonly("transfer",
+      [](const ShaderScene& s) {
+        const int rows = 1 << s.Tables.PieceSearchSteps;
+        py::array_t<float> out({ rows, avr::ShaderPieceTexels, 4 });
+        std::copy(s.Tables.Transfer.begin(), s.Tables.Transfer.end(), out.mutable_data());
+        return out;
+      })
+    .def_property_readonly("piece_count", [](const ShaderScene& s) { return s.Tables.PieceCount; })
+    .def_property_readonly(
+      "piece_search_steps", [](const ShaderScene& s) { return s.Tables.PieceSearchSteps; })
     .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
     .def("uniforms",
       [](const ShaderScene& s, const py::dict& settings) {
@@ -284,10 +304,14 @@ PYBIND11_MODULE(_core, m)
       },
       "(name, integer, values) of the shader's uniforms for settings in voxel units.");
 
+  m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
+    "Empty where the GLSL integrates at this tolerance, else what it does instead.");
+
   m.def("shader_declarations",
     [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,
-      const py::dict& sources) {
+      int pieceSearchSteps, const py::dict& sources) {
       avr::ShaderSwitches s;
+      s.PieceSearchSteps = pieceSearchSteps;
       s.IntegrationMethod = static_cast<avr::Method>(method);
       s.Control = static_cast<avr::ErrorControl>(control);
       s.Placement = static_cast<avr::RiemannPlacement>(placement);
@@ -296,7 +320,8 @@ PYBIND11_MODULE(_core, m)
       s.EvaluationOutput = evaluations;
       auto text = [&sources](const char* key) { return sources[key].cast<std::string>(); };
       return avr::ShaderDeclarations(s,
-        { text("constants"), text("model"), text("riemann"), text("adaptive"), text("raycast") });
+        { text("constants"), text("model"), text("riemann"), text("paper"), text("budget"),
+          text("raycast") });
     },
     "The GLSL declarations for these switches from the shader files' texts.");
 

@@ -22,7 +22,7 @@ from . import _core, _scene
 
 SHADER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shaders")
 SHADER_FILES = {"constants": "avrConstants.h", "model": "avrModel.glsl",
-                "riemann": "avrRiemann.glsl", "adaptive": "avrAdaptive.glsl",
+                "riemann": "avrRiemann.glsl", "paper": "avrPaper.glsl", "budget": "avrBudget.glsl",
                 "raycast": "avrRayCast.glsl"}
 # VTK's template tags the GLSL relies on: custom uniforms are declared at the first (this class
 # declares them there itself, because VTK would declare a sampler as an int), the integrator's
@@ -35,6 +35,7 @@ REQUIRED_TAGS = (CUSTOM_UNIFORMS_TAG, DECLARATION_TAG, IMPLEMENTATION_TAG)
 # The compiled mapper's frame token (avrRayCast.glsl): uniforms set with the program agree.
 FRAME_UNIFORMS = ("avr_frame", "avr_uniformsFrame")
 BLOCK_SAMPLER = "avr_blocks"
+TRANSFER_SAMPLER = "avr_transfer"
 
 _DEFAULTS = _core.defaults()
 # The enumerations' ranges (clamped, as vtkSetClampMacro does; the mapper has no reference).
@@ -75,11 +76,13 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._evaluations = False
         self._volume = None
         self._fallback = ""
+        self._tolerance_warning = ""
         self._cache = _scene.SceneCache()
         self._scene = None
         self._blocks = vtkTextureObject()
-        self._blocks_window = None
-        self._blocks_active = False
+        self._transfer = vtkTextureObject()
+        self._textures_window = None
+        self._textures_active = False
         self._installed = None  # (volume id, declarations) of what is on the shader property
         self._sources = _shader_sources()
         # The shader's table correction is undone by tau: the distance must stay fixed.
@@ -94,8 +97,12 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     # --- the compiled class's API ----------------------------------------------------------
 
     @staticmethod
-    def GetMaxBreakpoints():
-        return _core.MAX_BREAKPOINTS
+    def GetMaxPieces():
+        return _core.MAX_PIECES
+
+    @staticmethod
+    def GetMinTolerance():
+        return _core.MIN_TOLERANCE
 
     def GetIntegrationMethodAsString(self):
         return _core.method_name(self._settings["IntegrationMethod"])
@@ -231,28 +238,34 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             self._scene = _core.ShaderScene(self._cache.scene, self._cache.range,
                                             self._cache.texel_unit,
                                             prop.GetScalarOpacityUnitDistance(0))
-            self._blocks_window = None
-        if self._blocks_window is not window:
+            self._textures_window = None
+        if self._textures_window is not window:
+            for texture in (self._blocks, self._transfer):
+                texture.SetContext(window)
+                for wrap in (texture.SetWrapS, texture.SetWrapT, texture.SetWrapR):
+                    wrap(vtkTextureObject.ClampToEdge)
             nx, ny, nz = self._scene.block_count
-            self._blocks.SetContext(window)
-            for wrap in (self._blocks.SetWrapS, self._blocks.SetWrapT, self._blocks.SetWrapR):
-                wrap(vtkTextureObject.ClampToEdge)
             blocks = np.ascontiguousarray(self._scene.blocks)
             if not self._blocks.Create3DFromRaw(nx, ny, nz, 4, VTK_FLOAT, blocks):
                 raise ValueError("Could not create the %d x %d x %d min-max block texture."
                                  % (nx, ny, nz))
-            self._blocks_window = window
+            transfer = np.ascontiguousarray(self._scene.transfer)
+            if not self._transfer.Create2DFromRaw(_core.PIECE_TEXELS, transfer.shape[0], 4,
+                                                  VTK_FLOAT, transfer):
+                raise ValueError("Could not create the %d x %d transfer-function texture."
+                                 % (_core.PIECE_TEXELS, transfer.shape[0]))
+            self._textures_window = window
 
     def _install_shader(self, volume):
         s = self._settings
         nearest = volume.GetProperty().GetInterpolationType() == 0
         declarations = _core.shader_declarations(
             s["IntegrationMethod"], s["ErrorControl"], s["RiemannPlacement"], nearest,
-            self._exact, self._evaluations, self._sources)
+            self._exact, self._evaluations, self._scene.piece_search_steps, self._sources)
         uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
         # VTK's declarations of the custom uniforms, less those the GLSL declares itself.
         ours = {name for name, _, _ in self._scene.uniforms(self._valid)}
-        ours |= {BLOCK_SAMPLER, FRAME_UNIFORMS[1]}
+        ours |= {BLOCK_SAMPLER, TRANSFER_SAMPLER, FRAME_UNIFORMS[1]}
         custom = "".join(line + "\n" for line in uniforms.GetDeclarations().splitlines()
                          if line.split()[-1].split("[")[0].rstrip(";") not in ours)
         installed = (id(volume), declarations, custom)
@@ -280,6 +293,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             else:
                 uniforms.SetUniform1fv(name, len(values), values)
         uniforms.SetUniformi(BLOCK_SAMPLER, self._blocks.GetTextureUnit())
+        uniforms.SetUniformi(TRANSFER_SAMPLER, self._transfer.GetTextureUnit())
         for name in FRAME_UNIFORMS:
             uniforms.SetUniformi(name, 1)
 
@@ -303,6 +317,10 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             _message("Error", self, "Invalid settings: %s(the last valid ones are used)" % invalid)
         else:
             self._valid = dict(self._settings)
+        clamped = _core.shader_tolerance_warning(self._valid["Tolerance"])
+        if clamped and clamped != self._tolerance_warning:
+            _message("Warning", self, clamped)
+        self._tolerance_warning = clamped
         window = self._window(volume)
         try:
             self._update_scene(volume, image, window)
@@ -310,22 +328,24 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             _message("Error", self, str(error))
             self._render_stock(volume, "input it cannot read")
             return
-        if self._scene.breakpoint_count > _core.MAX_BREAKPOINTS:
-            self._render_stock(volume, "transfer functions with more than %d breakpoints"
-                               % _core.MAX_BREAKPOINTS)
+        if self._scene.piece_count > _core.MAX_PIECES:
+            self._render_stock(volume, "transfer functions of more than %d pieces"
+                               % _core.MAX_PIECES)
             return
         self._fallback = ""
         # One table sample distance for every step (a voxel): tau undoes its correction.
         self.SetSampleDistance(self._scene.voxel_size)
         self._blocks.Activate()
-        self._blocks_active = True
+        self._transfer.Activate()
+        self._textures_active = True
         self._set_uniforms(volume)
         self._install_shader(volume)
 
     def _render_end(self):
-        if self._blocks_active:
+        if self._textures_active:
+            self._transfer.Deactivate()
             self._blocks.Deactivate()
-            self._blocks_active = False
+            self._textures_active = False
 
 
 def _on_render_start(mapper, event):

@@ -1,4 +1,5 @@
 add_library(AdaptiveVolumeCore OBJECT
+  avrBudget.cxx
   avrConstants.h
   avrImage.cxx
   avrImage.h

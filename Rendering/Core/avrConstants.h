@@ -12,29 +12,80 @@
 // behind can change no channel by more than that.
 #define AVR_TERMINATION_FRACTION 0.25
 
-// Budget control: the estimate |D - S| / 15 assumes a smooth integrand; the kinks trilinear
-// interpolation puts at every cell face make it low (by up to about 5 times for a step across
-// one), so only this fraction of the tolerance is spent on estimates. Measured: at 1 the error
-// on Marschner-Lobb with anisotropic spacing reached 1.3 epsilon at epsilon = 1e-4.
+// Budget control: of the tolerance, the share its estimates may spend, the rest being margin
+// for their own error. Measured: at 1, up to 0.5% of the rays of an MRI head exceeded epsilon
+// at epsilon = 0.01 and 0.001 (steps of 2 voxels passing over a thin layer whose samples
+// happened to agree).
 #define AVR_BUDGET_SAFETY 0.5
 
-// Budget control: of the per-step allowance, this share goes to the inner integral (tau, which
-// drives alpha and the transmittance), the rest to the outer (colour) integral.
-#define AVR_INNER_SHARE 0.5
+// Budget control: the share of the budget earned in proportion to the length travelled; the
+// rest is earned in proportion to the opacity gathered, so that the steps which make the
+// image may spend what empty and transparent stretches leave.
+#define AVR_LENGTH_SHARE 0.5
 
-// Richardson factor of Simpson's rule: D - S estimates 15 times the error of D.
+// Budget control: step estimates are signed, and errors of opposite signs cancel along a ray
+// as the rule's errors do; this share of their magnitudes is spent too, for an estimate is not
+// exact. Measured: at 0.25, 0.24% of an MRI head's rays exceeded epsilon = 0.001.
+#define AVR_MAGNITUDE_SHARE 0.5
+
+// Budget control: two segments against one estimate this many times the error of the two
+// (the pre-integrated segment rule is second order in the step).
+#define AVR_SEGMENT_RICHARDSON 3.0
+
+// Budget control: s runs one way over a step where its runs over the two halves add up to at
+// least this fraction of the longer: the whole step's means then follow from the halves'.
+#define AVR_ONE_WAY 0.1
+
+// Budget control: after a step, the next one doubles where what was unspent before it is this
+// many times what it spent.
+#define AVR_GROWTH_MARGIN 4.0
+
+// Paper control: Richardson factor of Simpson's rule, D - S estimates 15 times the error of D.
 #define AVR_RICHARDSON 15.0
 
-// Budget control: a step is cut where its samples show s crossing a transfer-function
-// breakpoint, so that kinks fall on step ends. A crossing within this fraction of the step
-// from either end counts as on it.
-#define AVR_CROSSING_SNAP 0.001
+// Paper control: which of a Simpson step's five nodes are known (bit i: node i), as they are
+// reused: all of them, those of the left half after a halving (0, 2, 4), and the start.
+#define AVR_ALL_NODES 31
+#define AVR_SIMPSON_NODES 21
+#define AVR_FIRST_NODE 1
 
 // Budget control: a step at h_min that still fails its error test or the guard is halved
-// further, down to h_min / this at most, where it is accepted.
+// further, down to h_min / this at most, where it is accepted; below the tolerance
+// AVR_FLOOR_TOLERANCE that floor shrinks with the square root of the tolerance, as the
+// error of the rule's steps grows with the square of their length.
 #define AVR_BELOW_MIN_STEP 64.0
+#define AVR_FLOOR_TOLERANCE 0.005
+
+// Budget control: the longest distance between samples, in cells of the axis a ray crosses
+// fastest. Measured: at 3 (steps of 6 voxels on a grid of spacing 0.5 x 1 x 2), 1.3% of the
+// rays through Marschner-Lobb missed a faint layer by up to 0.013 at epsilon = 0.005.
+#define AVR_SAMPLE_CELLS 1.5
+
+// Pre-integration: below this |q| the closed forms of a piece's integrals cancel (in float
+// from 0.2 down), and their Taylor series, to q^12, are used instead.
+#define AVR_SERIES_BELOW 0.2
+
+// Pre-integration: a segment whose scalar run is below this fraction of its ends' offsets into
+// their pieces takes the trapezoid rule in s, where the difference of the integrals would lose
+// the digits it is divided by (in float, 6e-8 / 1e-2 relative at most). The C++ takes the same
+// fraction, so that both paths judge the same steps alike. Measured: at 1e-3, GL and CPU took
+// the same steps on 92% of Marschner-Lobb's rays, at 1e-2 on 97%.
+#define AVR_MEANS_FALLBACK 1e-2
 
 // Edge length, in cells, of a block of the min-max grid (empty-space skipping and the guard).
 #define AVR_BLOCK_CELLS 4
+
+// What a block of the min-max grid holds for the budget control: nothing (the opacity is zero
+// over its scalar range: skipped), or a sharp knot of the transfer functions within that range
+// (the guard reads its slope bound); else neither. Ordered so that the union of blocks is the
+// largest.
+#define AVR_BLOCK_PLAIN 0
+#define AVR_BLOCK_EMPTY 1
+#define AVR_BLOCK_SHARP 2
+
+// Budget control: a transfer-function piece is sharp where tau can change by more than this
+// optical depth per voxel over one voxel of travel at the field's steepest slope. Measured:
+// the MRI head preset on ch2 reaches 0.75 of it, the opacity spike 1,000 times it.
+#define AVR_SHARP_DEPTH_CHANGE 1.0
 
 #endif

@@ -22,8 +22,8 @@ enum class Method
 
 enum class ErrorControl
 {
-  Budget, // ours: per-ray budget on the transmittance-weighted error, with the guard
-  Paper   // the slides as published: a per-step tolerance that follows the step size
+  Budget, // ours: pre-integrated steps under a per-ray budget (avrBudget.cxx)
+  Paper   // the slides as published: adaptive Simpson, a per-step tolerance that follows h
 };
 
 enum class RiemannPlacement
@@ -33,8 +33,10 @@ enum class RiemannPlacement
 };
 
 /// Lengths are world lengths here; the VTK adapter converts from voxel units, in which
-/// these defaults (the paper's) are also its defaults. The enumerations' values are the VTK
-/// class's constants.
+/// these defaults are also its defaults: the paper's h0 and h_min, and an h_max of 3 voxels
+/// (the paper's 2 made the budget control's smooth stretches dearer than they need be; the
+/// sample spacing is capped in cells anyway, AVR_SAMPLE_CELLS). The enumerations' values are
+/// the VTK class's constants.
 struct Settings
 {
   Method IntegrationMethod = Method::Coupled;
@@ -43,7 +45,7 @@ struct Settings
   double Tolerance = 0.005;
   double InitialStep = 0.5;
   double MinStep = 0.1;
-  double MaxStep = 2.0;
+  double MaxStep = 3.0;
   double RiemannStep = 0.5;
   double ReferenceTolerance = 1e-7;
   int MaxStepsPerRay = 1000000;
@@ -71,8 +73,15 @@ struct RayResult
   bool Truncated = false;      // stopped at MaxStepsPerRay
 };
 
+/// Relative length below which the end of an interval counts as reached (double round-off of
+/// sums of halved steps).
+constexpr double StepRoundOff = 1e-9;
+
 RayResult IntegrateRiemann(const Scene& scene, const Ray& ray, const Settings& settings);
-RayResult IntegrateAdaptive(const Scene& scene, const Ray& ray, const Settings& settings);
+/// Coupled or Decoupled under ErrorControl::Paper.
+RayResult IntegratePaper(const Scene& scene, const Ray& ray, const Settings& settings);
+/// Coupled or Decoupled under ErrorControl::Budget; needs the scene's Index.
+RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& settings);
 RayResult IntegrateReference(const Scene& scene, const Ray& ray, const Settings& settings);
 
 /// Dispatches on settings.IntegrationMethod.

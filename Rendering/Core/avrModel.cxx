@@ -170,29 +170,6 @@ void Volume::BuildBlocks()
 }
 
 //------------------------------------------------------------------------------
-BlockRange Volume::GetRange(const glm::dvec3& lo, const glm::dvec3& hi) const
-{
-  const glm::ivec3 last = this->BlockCount - 1;
-  const glm::ivec3 b0 = glm::clamp(glm::ivec3(glm::floor(lo / double(AVR_BLOCK_CELLS))), glm::ivec3(0), last);
-  const glm::ivec3 b1 = glm::clamp(glm::ivec3(glm::floor(hi / double(AVR_BLOCK_CELLS))), glm::ivec3(0), last);
-  BlockRange r{ Infinity, -Infinity, 0.0 };
-  for (int z = b0.z; z <= b1.z; ++z)
-  {
-    for (int y = b0.y; y <= b1.y; ++y)
-    {
-      for (int x = b0.x; x <= b1.x; ++x)
-      {
-        const BlockRange& b = this->GetBlock({ x, y, z });
-        r.MinScalar = std::min(r.MinScalar, b.MinScalar);
-        r.MaxScalar = std::max(r.MaxScalar, b.MaxScalar);
-        r.MaxSlope = std::max(r.MaxSlope, b.MaxSlope);
-      }
-    }
-  }
-  return r;
-}
-
-//------------------------------------------------------------------------------
 bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color,
   bool clampColor, double unitDistance, std::string* error)
 {
@@ -259,7 +236,238 @@ bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::ve
     }
   }
   this->Breakpoints = std::move(relevant);
+  this->BuildPieces();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void TransferFunction::PieceIntegrals(
+  const Piece& piece, double y, double& tauAt, double& tau, glm::dvec3& emission) const
+{
+  if (piece.Slope == 0.0)
+  {
+    tauAt = piece.Tau;
+    tau = y * piece.Tau;
+    emission = piece.Color * tau + piece.ColorSlope * (0.5 * y * tau);
+    return;
+  }
+  // Along the piece 1 - alpha = (1 - Alpha)(1 - q x), x = (s - X) / y in [0, 1], so that
+  // tau = Tau - ln(1 - q x) / u.
+  const double q = piece.Slope * y / (1.0 - piece.Alpha);
+  double log, mean, moment; // -ln(1 - q), int_0^1 -ln(1 - q x) dx, and with x dx
+  if (std::abs(q) < AVR_SERIES_BELOW)
+  {
+    // sum q^n / n, q^n / (n (n + 1)), q^n / (n (n + 2)), n = 1..12, by Horner's rule.
+    log = mean = moment = 0.0;
+    for (int n = 12; n >= 1; --n)
+    {
+      log = q * (1.0 / n + log);
+      mean = q * (1.0 / (n * (n + 1.0)) + mean);
+      moment = q * (1.0 / (n * (n + 2.0)) + moment);
+    }
+  }
+  else
+  {
+    const double p = 1.0 - q;
+    log = -std::log1p(-q);
+    mean = 1.0 - p * log / q;
+    moment = (0.75 - p * log - p + 0.5 * p * p * log + 0.25 * p * p) / (q * q);
+  }
+  const double u = this->UnitDistance;
+  tauAt = piece.Tau + log / u;
+  tau = y * (piece.Tau + mean / u);
+  emission = piece.Color * tau + piece.ColorSlope * (y * y * (0.5 * piece.Tau + moment / u));
+}
+
+//------------------------------------------------------------------------------
+void TransferFunction::BuildPieces()
+{
+  std::vector<double> knots;
+  for (const Node& n : this->OpacityNodes)
+  {
+    knots.push_back(n.X);
+  }
+  for (const Node& n : this->ColorNodes)
+  {
+    knots.push_back(n.X);
+  }
+  // Where the opacity crosses 0 or AVR_ALPHA_MAX its clamp bends it.
+  for (size_t i = 1; i < this->OpacityNodes.size(); ++i)
+  {
+    const Node& a = this->OpacityNodes[i - 1];
+    const Node& b = this->OpacityNodes[i];
+    for (double level : { 0.0, AVR_ALPHA_MAX })
+    {
+      if ((a.Value.x - level) * (b.Value.x - level) < 0.0)
+      {
+        knots.push_back(a.X + (level - a.Value.x) / (b.Value.x - a.Value.x) * (b.X - a.X));
+      }
+    }
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  const double u = this->UnitDistance;
+  auto alpha = [this](double s) { return std::min(this->Opacity(s), AVR_ALPHA_MAX); };
+  auto color = [this](double s) { return Evaluate3(this->ColorNodes, this->ClampColor, s); };
+  auto tauOf = [u](double a) { return -std::log1p(-a) / u; };
+  this->Pieces.clear();
+  // The pieces are read at points within, never at a knot (which may be a jump). The one
+  // before the first knot and the one after the last are constant.
+  const double front = knots.front(), back = knots.back();
+  const double before = alpha(front - 1.0);
+  this->Pieces.push_back(Piece{ front, before, 0.0, color(front - 1.0), glm::dvec3(0.0),
+    tauOf(before), tauOf(before), tauOf(before), 0.0, 0.0, glm::dvec3(0.0) });
+  for (size_t i = 0; i < knots.size(); ++i)
+  {
+    Piece p{ knots[i], 0.0, 0.0, glm::dvec3(0.0), glm::dvec3(0.0), 0.0, 0.0, 0.0, 0.0, 0.0,
+      glm::dvec3(0.0) };
+    double end; // alpha at the piece's end
+    if (i + 1 < knots.size())
+    {
+      const double w = knots[i + 1] - knots[i];
+      const double a1 = alpha(knots[i] + 0.25 * w), a3 = alpha(knots[i] + 0.75 * w);
+      const glm::dvec3 c1 = color(knots[i] + 0.25 * w), c3 = color(knots[i] + 0.75 * w);
+      p.Slope = (a3 - a1) / (0.5 * w);
+      p.ColorSlope = (c3 - c1) / (0.5 * w);
+      p.Alpha = a1 - 0.25 * w * p.Slope;
+      p.Color = c1 - 0.25 * w * p.ColorSlope;
+      end = p.Alpha + p.Slope * w;
+    }
+    else
+    {
+      p.Alpha = end = alpha(back + 1.0);
+      p.Color = color(back + 1.0);
+    }
+    end = std::min(std::max(end, 0.0), AVR_ALPHA_MAX);
+    p.Tau = tauOf(p.Alpha);
+    p.EndTau = tauOf(end);
+    p.MaxTau = std::max(p.Tau, p.EndTau);
+    // dtau/ds = Slope / (u (1 - alpha)), largest at the more opaque end.
+    p.TauSlope = std::abs(p.Slope) / (u * (1.0 - std::max(p.Alpha, end)));
+    const Piece& last = this->Pieces.back();
+    if (i > 0)
+    {
+      double tauAt, tau;
+      glm::dvec3 emission;
+      this->PieceIntegrals(last, p.X - last.X, tauAt, tau, emission);
+      p.TauBefore = last.TauBefore + tau;
+      p.EmissionBefore = last.EmissionBefore + emission;
+    }
+    this->Pieces.push_back(p);
+  }
+  // The sparse table of MaxTau over runs of 2^k pieces.
+  this->MaxTauTable.assign(1, std::vector<double>());
+  for (const Piece& p : this->Pieces)
+  {
+    this->MaxTauTable[0].push_back(p.MaxTau);
+  }
+  for (size_t run = 2; run <= this->Pieces.size(); run *= 2)
+  {
+    const std::vector<double>& below = this->MaxTauTable.back();
+    std::vector<double> level(this->Pieces.size() - run + 1);
+    for (size_t i = 0; i < level.size(); ++i)
+    {
+      level[i] = std::max(below[i], below[i + run / 2]);
+    }
+    this->MaxTauTable.push_back(std::move(level));
+  }
+}
+
+//------------------------------------------------------------------------------
+int TransferFunction::PieceOf(double s) const
+{
+  // The last piece whose start is <= s; the first piece reaches to -infinity.
+  auto after = std::upper_bound(this->Pieces.begin() + 1, this->Pieces.end(), s,
+    [](double v, const Piece& piece) { return v < piece.X; });
+  return static_cast<int>(after - this->Pieces.begin()) - 1;
+}
+
+//------------------------------------------------------------------------------
+int TransferFunction::PieceOf(double s, int hint) const
+{
+  const int count = static_cast<int>(this->Pieces.size());
+  const bool holds = hint >= 0 && (hint == 0 || this->Pieces[hint].X <= s) &&
+    (hint + 1 == count || s < this->Pieces[hint + 1].X);
+  return holds ? hint : this->PieceOf(s);
+}
+
+//------------------------------------------------------------------------------
+TransferFunction::Point TransferFunction::At(double s) const
+{
+  Point p{ s, 0.0, glm::dvec3(0.0), -1, 0.0, 0.0, glm::dvec3(0.0) };
+  if (std::isnan(s))
+  {
+    return p; // non-finite data is transparent
+  }
+  p.Piece = this->PieceOf(s);
+  const Piece& piece = this->Pieces[p.Piece];
+  p.Offset = s - piece.X;
+  p.Color = piece.Color + piece.ColorSlope * p.Offset;
+  this->PieceIntegrals(piece, p.Offset, p.Tau, p.TauIntegral, p.EmissionIntegral);
+  return p;
+}
+
+//------------------------------------------------------------------------------
+void TransferFunction::SegmentMeans(
+  const Point& p, const Point& q, double& tau, glm::dvec3& emission) const
+{
+  if (p.Piece < 0 || q.Piece < 0)
+  {
+    // Undefined data at an end: the segment is transparent.
+    tau = 0.0;
+    emission = glm::dvec3(0.0);
+    return;
+  }
+  const double ds = q.Scalar - p.Scalar;
+  // Where the difference quotient would lose the digits it divides by (the integrals grow with
+  // the offsets into the pieces), the trapezoid rule in s is as exact.
+  if (std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
+  {
+    tau = 0.5 * (p.Tau + q.Tau);
+    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
+    return;
+  }
+  double dTau = q.TauIntegral - p.TauIntegral;
+  glm::dvec3 dEmission = q.EmissionIntegral - p.EmissionIntegral;
+  if (p.Piece != q.Piece)
+  {
+    dTau += this->Pieces[q.Piece].TauBefore - this->Pieces[p.Piece].TauBefore;
+    dEmission += this->Pieces[q.Piece].EmissionBefore - this->Pieces[p.Piece].EmissionBefore;
+  }
+  tau = std::max(dTau / ds, 0.0);
+  emission = glm::max(dEmission / ds, glm::dvec3(0.0));
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::TauOnPiece(int piece, double s) const
+{
+  const Piece& p = this->Pieces[piece];
+  const double alpha = std::min(std::max(p.Alpha + p.Slope * (s - p.X), 0.0), AVR_ALPHA_MAX);
+  return -std::log1p(-alpha) / this->UnitDistance;
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::MaxTau(double lo, double hi, int loHint, int hiHint) const
+{
+  const int first = this->PieceOf(lo, loHint), last = this->PieceOf(hi, hiHint);
+  double m = std::max(this->TauOnPiece(first, lo), this->TauOnPiece(last, hi));
+  if (last > first)
+  {
+    m = std::max(m, std::max(this->Pieces[first].EndTau, this->Pieces[last].Tau));
+  }
+  if (last > first + 1)
+  {
+    // Pieces first + 1 .. last - 1: two runs of 2^level pieces cover them.
+    const int count = last - first - 1;
+    int level = 0;
+    while ((2 << level) <= count)
+    {
+      ++level;
+    }
+    const std::vector<double>& runs = this->MaxTauTable[level];
+    m = std::max(m, std::max(runs[first + 1], runs[last - (1 << level)]));
+  }
+  return m;
 }
 
 //------------------------------------------------------------------------------
@@ -394,6 +602,61 @@ bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& d
   ray.IndexOrigin = volume.WorldToIndex(origin);
   ray.IndexDirection = d / volume.GetSpacing();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
+{
+  this->BlockCount = field.GetBlockCount();
+  double steepest = 0.0; // the field's largest finite slope bound
+  for (int z = 0; z < this->BlockCount.z; ++z)
+  {
+    for (int y = 0; y < this->BlockCount.y; ++y)
+    {
+      for (int x = 0; x < this->BlockCount.x; ++x)
+      {
+        const double slope = field.GetBlock({ x, y, z }).MaxSlope;
+        if (std::isfinite(slope))
+        {
+          steepest = std::max(steepest, slope);
+        }
+      }
+    }
+  }
+  // A piece is sharp where |dtau/ds| * steepest * voxel^2 exceeds AVR_SHARP_DEPTH_CHANGE; a
+  // knot is sharp where it ends a sharp piece or tau jumps there.
+  const std::vector<TransferFunction::Piece>& pieces = transfer.GetPieces();
+  const double voxel = field.GetVoxelSize();
+  const double sharpSlope =
+    steepest > 0.0 ? AVR_SHARP_DEPTH_CHANGE / (steepest * voxel * voxel) : Infinity;
+  this->SharpThrough.assign(1, 0);
+  this->OnsetThrough.assign(1, 0);
+  for (size_t i = 1; i < pieces.size(); ++i)
+  {
+    const TransferFunction::Piece& p = pieces[i];
+    const TransferFunction::Piece& last = pieces[i - 1];
+    const bool jump = std::abs(p.Tau - last.EndTau) > 1e-12 * (1.0 + p.Tau);
+    const bool sharp = jump || p.TauSlope > sharpSlope || last.TauSlope > sharpSlope;
+    const bool onset = !sharp && (last.MaxTau == 0.0) != (p.MaxTau == 0.0);
+    this->SharpThrough.push_back(this->SharpThrough.back() + (sharp ? 1 : 0));
+    this->OnsetThrough.push_back(this->OnsetThrough.back() + (onset ? 1 : 0));
+  }
+  this->Kinds.clear();
+  for (int z = 0; z < this->BlockCount.z; ++z)
+  {
+    for (int y = 0; y < this->BlockCount.y; ++y)
+    {
+      for (int x = 0; x < this->BlockCount.x; ++x)
+      {
+        const BlockRange& b = field.GetBlock({ x, y, z });
+        const bool empty = !(transfer.MaxOpacity(b.MinScalar, b.MaxScalar) > 0.0);
+        const bool sharp = b.MinScalar < b.MaxScalar &&
+          this->SharpThrough[transfer.PieceOf(b.MaxScalar)] !=
+            this->SharpThrough[transfer.PieceOf(b.MinScalar)];
+        this->Kinds.push_back(empty ? AVR_BLOCK_EMPTY : sharp ? AVR_BLOCK_SHARP : AVR_BLOCK_PLAIN);
+      }
+    }
+  }
 }
 
 } // namespace avr

@@ -61,8 +61,6 @@ public:
   {
     return this->Blocks[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
   }
-  /// Union of the ranges of the blocks overlapping the index-space box [lo, hi].
-  BlockRange GetRange(const glm::dvec3& lo, const glm::dvec3& hi) const;
 
 private:
   void BuildBlocks();
@@ -118,8 +116,63 @@ public:
   /// seen), true for any breakpoint in (lo, hi).
   bool HasUnseenBreakpoint(double lo, double hi, double seenLo, double seenHi) const;
 
+  /// A piece of the transfer functions between two knots (the nodes of either function and
+  /// where the opacity crosses 0 or AVR_ALPHA_MAX): from X on, alpha = Alpha + Slope (s - X)
+  /// and C = Color + ColorSlope (s - X). The first piece reaches to -infinity, the last to
+  /// +infinity. With the integrals over s of tau and of C tau from the first knot to X, the
+  /// integrals over any scalar interval take a few operations (pre-integration).
+  struct Piece
+  {
+    double X;
+    double Alpha;
+    double Slope;
+    glm::dvec3 Color;
+    glm::dvec3 ColorSlope;
+    double Tau;                // tau at X
+    double EndTau;             // tau at the next knot, from this side
+    double MaxTau;             // the largest tau on the piece
+    double TauSlope;           // the largest |dtau/ds| on the piece
+    double TauBefore;          // int tau ds from the first knot to X
+    glm::dvec3 EmissionBefore; // int C tau ds likewise
+  };
+  const std::vector<Piece>& GetPieces() const { return this->Pieces; }
+
+  /// The transfer functions at s as the budget control reads them: tau and C, and the
+  /// integrals of tau and C tau from the start of the piece s lies in (Piece < 0: s is NaN).
+  struct Point
+  {
+    double Scalar;
+    double Tau;
+    glm::dvec3 Color;
+    int Piece;
+    double Offset; // s - X of its piece
+    double TauIntegral;
+    glm::dvec3 EmissionIntegral;
+  };
+  Point At(double s) const;
+
+  /// The index of the piece s lies in; \p hint, if it is that piece, saves the search.
+  int PieceOf(double s) const;
+  int PieceOf(double s, int hint) const;
+
+  /// The means of tau and of C tau over the scalars from p to q: what a segment of a ray along
+  /// which s runs linearly from p to q absorbs and emits per unit length.
+  void SegmentMeans(const Point& p, const Point& q, double& tau, glm::dvec3& emission) const;
+
+  /// The largest tau over [lo, hi] (lo <= hi): at an end, at a knot between, or the largest
+  /// MaxTau of the pieces wholly inside (a sparse table: two look-ups). The hints are as
+  /// PieceOf's, for lo and hi.
+  double MaxTau(double lo, double hi, int loHint = -1, int hiHint = -1) const;
+  /// Level k holds the largest MaxTau of pieces i..i + 2^k - 1 at i.
+  const std::vector<std::vector<double>>& GetMaxTauTable() const { return this->MaxTauTable; }
+
 private:
   static glm::dvec3 Evaluate3(const std::vector<Node>& nodes, bool clamp, double s);
+  void BuildPieces();
+  double TauOnPiece(int piece, double s) const;
+  // tau at piece.X + y and the integrals of tau and C tau over [piece.X, piece.X + y].
+  void PieceIntegrals(
+    const Piece& piece, double y, double& tauAt, double& tau, glm::dvec3& emission) const;
 
   std::vector<Node> OpacityNodes;
   std::vector<Node> ColorNodes;
@@ -127,6 +180,8 @@ private:
   bool ClampColor = true;
   double UnitDistance = 1.0;
   std::vector<double> Breakpoints;
+  std::vector<Piece> Pieces;
+  std::vector<std::vector<double>> MaxTauTable;
 };
 
 /// A ray clipped to the volume: world point Origin + t * Direction (unit length) for t in
@@ -156,11 +211,44 @@ struct Sample
   glm::dvec3 Color;
 };
 
-/// The field and transfer functions a ray is integrated through.
+/// What the budget control precomputes for a field and its transfer functions: the blocks
+/// the opacity leaves empty, and the knots a sample may miss. Sharp knots end the pieces on
+/// which tau changes by more than AVR_SHARP_DEPTH_CHANGE per voxel of travel at the field's
+/// steepest slope, or are jumps of tau: features that s can cross or reach between samples
+/// however close. Onset knots, where the opacity sets in from zero, start what samples that
+/// all see nothing may miss, such as a thin shell of faint material.
+class SceneIndex
+{
+public:
+  void Build(const Volume& field, const TransferFunction& transfer);
+
+  /// AVR_BLOCK_EMPTY where the opacity is zero over the whole scalar range of block \p b,
+  /// AVR_BLOCK_SHARP where a sharp knot lies within it, AVR_BLOCK_PLAIN elsewhere.
+  int GetBlockKind(const glm::ivec3& b) const
+  {
+    return this->Kinds[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
+  }
+
+  /// How many sharp (onset) knots the pieces' starts 1..piece hold: a knot lies between the
+  /// pieces of two scalars where these counts differ.
+  int SharpKnotsThrough(int piece) const { return this->SharpThrough[piece]; }
+  int OnsetKnotsThrough(int piece) const { return this->OnsetThrough[piece]; }
+  bool HasSharpKnots() const { return this->SharpThrough.back() > 0; }
+  bool HasOnsetKnots() const { return this->OnsetThrough.back() > 0; }
+
+private:
+  glm::ivec3 BlockCount{ 0 };
+  std::vector<unsigned char> Kinds;
+  std::vector<int> SharpThrough; // per piece of the transfer functions
+  std::vector<int> OnsetThrough;
+};
+
+/// The field and transfer functions a ray is integrated through, and their index.
 struct Scene
 {
   const Volume* Field = nullptr;
   const TransferFunction* Transfer = nullptr;
+  const SceneIndex* Index = nullptr;
 
   Sample Evaluate(const Ray& ray, double t) const
   {

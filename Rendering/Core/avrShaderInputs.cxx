@@ -10,9 +10,9 @@ namespace avr
 {
 namespace
 {
-// What the shader reads as "no breakpoint" (after the last) and "no slope bound" (nearest
+// What the shader reads as "no piece" (the rows past the last) and "no slope bound" (nearest
 // reconstruction jumps).
-constexpr float NoBreakpoint = 1e30f;
+constexpr float NoPiece = 1e30f;
 constexpr float NoSlopeBound = 1e30f;
 } // namespace
 
@@ -20,15 +20,14 @@ constexpr float NoSlopeBound = 1e30f;
 std::string ShaderDefines(const ShaderSwitches& s)
 {
   std::ostringstream defines;
-  defines << "\n#define AVR_BREAKPOINT_SLOTS " << ShaderBreakpointSlots << "\n"
+  defines << "\n#define AVR_PIECE_SEARCH_STEPS " << s.PieceSearchSteps << "\n"
           << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
           << "#define AVR_NEAREST " << (s.Nearest ? 1 : 0) << "\n"
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
           << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n";
   if (s.IntegrationMethod != Method::Riemann)
   {
-    defines << "#define AVR_PAPER " << (s.Control == ErrorControl::Paper ? 1 : 0) << "\n"
-            << "#define AVR_COUPLED " << (s.IntegrationMethod == Method::Coupled ? 1 : 0) << "\n";
+    defines << "#define AVR_COUPLED " << (s.IntegrationMethod == Method::Coupled ? 1 : 0) << "\n";
   }
   else
   {
@@ -41,15 +40,19 @@ std::string ShaderDefines(const ShaderSwitches& s)
 //------------------------------------------------------------------------------
 std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSources& sources)
 {
-  const bool adaptive = switches.IntegrationMethod != Method::Riemann;
-  return ShaderDefines(switches) + sources.Constants + "\n" + sources.Model + "\n" +
-    (adaptive ? sources.Adaptive : sources.Riemann) + "\n" + sources.RayCast + "\n";
+  const std::string& integrator = switches.IntegrationMethod == Method::Riemann ? sources.Riemann
+    : switches.Control == ErrorControl::Paper                                  ? sources.Paper
+                                                                               : sources.Budget;
+  return ShaderDefines(switches) + sources.Constants + "\n" + sources.Model + "\n" + integrator +
+    "\n" + sources.RayCast + "\n";
 }
 
 //------------------------------------------------------------------------------
-ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& transfer,
-  const double range[2], double texelUnit, double unitDistance)
+ShaderTables MakeShaderTables(
+  const Scene& scene, const double range[2], double texelUnit, double unitDistance)
 {
+  const Volume& field = *scene.Field;
+  const TransferFunction& transfer = *scene.Transfer;
   ShaderTables t;
   const double span = range[1] > range[0] ? range[1] - range[0] : 1.0;
   auto toTable = [range, span](double s) {
@@ -69,21 +72,61 @@ ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& trans
         t.Blocks.push_back(toTable(b.MaxScalar));
         t.Blocks.push_back(
           std::isfinite(b.MaxSlope) ? static_cast<float>(b.MaxSlope / span) : NoSlopeBound);
-        t.Blocks.push_back(transfer.MaxOpacity(b.MinScalar, b.MaxScalar) > 0.0 ? 0.0f : 1.0f);
+        t.Blocks.push_back(static_cast<float>(scene.Index->GetBlockKind({ x, y, z })));
       }
     }
   }
-  for (double b : transfer.GetBreakpoints())
+  // The pieces in table coordinates: slopes over s times the span, integrals over s over it.
+  const std::vector<TransferFunction::Piece>& pieces = transfer.GetPieces();
+  const std::vector<std::vector<double>>& maxTau = transfer.GetMaxTauTable();
+  t.PieceCount = static_cast<int>(pieces.size());
+  while ((1 << t.PieceSearchSteps) < t.PieceCount && t.PieceSearchSteps < ShaderMaxPieceSearchSteps)
   {
-    t.Breakpoints.push_back(toTable(b));
+    ++t.PieceSearchSteps;
   }
-  t.BreakpointCount = static_cast<int>(t.Breakpoints.size());
-  t.Breakpoints.resize(ShaderBreakpointSlots, NoBreakpoint); // padded, or cut (see the count)
+  const size_t rows = size_t(1) << t.PieceSearchSteps;
+  t.Transfer.assign(rows * ShaderPieceTexels * 4, 0.0f);
+  for (size_t k = 0; k < rows; ++k)
+  {
+    float* row = &t.Transfer[k * ShaderPieceTexels * 4];
+    if (k >= pieces.size())
+    {
+      row[0] = NoPiece;
+      continue;
+    }
+    const TransferFunction::Piece& p = pieces[k];
+    const float texels[4 * 5] = { toTable(p.X), float(p.Alpha), float(p.Slope * span), float(p.Tau),
+      float(p.Color.r), float(p.Color.g), float(p.Color.b), float(p.TauBefore / span),
+      float(p.ColorSlope.r * span), float(p.ColorSlope.g * span), float(p.ColorSlope.b * span),
+      float(p.EndTau), float(p.EmissionBefore.r / span), float(p.EmissionBefore.g / span),
+      float(p.EmissionBefore.b / span), float(p.MaxTau),
+      float(scene.Index->SharpKnotsThrough(static_cast<int>(k))),
+      float(scene.Index->OnsetKnotsThrough(static_cast<int>(k))), 0.0f, 0.0f };
+    std::copy(texels, texels + 20, row);
+    for (size_t level = 0; level < maxTau.size(); ++level)
+    {
+      row[20 + level] = k < maxTau[level].size() ? static_cast<float>(maxTau[level][k]) : 0.0f;
+    }
+  }
+  t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
   t.TexelMap[0] = static_cast<float>(texelUnit / span);
   t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
-  t.TauMax = -std::log1p(-AVR_ALPHA_MAX) / unitDistance;
+  t.UnitDistance = unitDistance;
   t.VoxelSize = field.GetVoxelSize();
   return t;
+}
+
+//------------------------------------------------------------------------------
+std::string ShaderToleranceWarning(double tolerance)
+{
+  if (!(tolerance < ShaderMinTolerance))
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << "Tolerance " << tolerance << " is below what float keeps on the GPU: it integrates at "
+       << ShaderMinTolerance << " (vtkAdaptiveVolumeIntegrator, in double, takes any tolerance).";
+  return text.str();
 }
 
 //------------------------------------------------------------------------------
@@ -93,7 +136,7 @@ std::vector<ShaderUniform> ShaderUniforms(const Settings& s, const ShaderTables&
     return ShaderUniform{ name, false, std::move(values) };
   };
   return {
-    f("avr_tolerance", { static_cast<float>(s.Tolerance) }),
+    f("avr_tolerance", { static_cast<float>(std::max(s.Tolerance, ShaderMinTolerance)) }),
     f("avr_initialStep", { static_cast<float>(s.InitialStep) }),
     f("avr_minStep", { static_cast<float>(s.MinStep) }),
     f("avr_maxStep", { static_cast<float>(s.MaxStep) }),
@@ -101,9 +144,9 @@ std::vector<ShaderUniform> ShaderUniforms(const Settings& s, const ShaderTables&
     ShaderUniform{ "avr_maxStepsPerRay", true, { static_cast<float>(s.MaxStepsPerRay) } },
     f("avr_dimensions", { float(t.Dimensions.x), float(t.Dimensions.y), float(t.Dimensions.z) }),
     f("avr_texelMap", { t.TexelMap[0], t.TexelMap[1] }),
-    f("avr_tauMax", { static_cast<float>(t.TauMax) }),
+    f("avr_unitDistance", { static_cast<float>(t.UnitDistance) }),
     f("avr_blockCount", { float(t.BlockCount.x), float(t.BlockCount.y), float(t.BlockCount.z) }),
-    f("avr_breakpoints", t.Breakpoints),
+    ShaderUniform{ "avr_sharpKnotCount", true, { static_cast<float>(t.SharpKnots) } },
   };
 }
 } // namespace avr

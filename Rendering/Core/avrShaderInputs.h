@@ -1,6 +1,7 @@
-// What the GLSL integrator reads besides VTK's own textures and what it is compiled with: the
-// switches, the min-max block grid and breakpoints in VTK's table coordinates, and the uniforms.
-// Computed here once, VTK-free, for the compiled mapper and for the Python one (Module/Python).
+// What the GLSL integrator reads besides VTK's own volume texture and what it is compiled with:
+// the switches, the min-max block grid and the transfer functions' pieces in VTK's table
+// coordinates, and the uniforms. Computed here once, VTK-free, for the compiled mapper and for
+// the Python one (Module/Python).
 #ifndef avrShaderInputs_h
 #define avrShaderInputs_h
 
@@ -14,10 +15,21 @@
 
 namespace avr
 {
-/// The shader's breakpoint array (its binary search is written out for 64), one slot kept as
-/// the end marker.
-constexpr int ShaderBreakpointSlots = 64;
-constexpr int ShaderMaxBreakpoints = ShaderBreakpointSlots - 1;
+/// The shader's search over the transfer functions' pieces is written out for up to 2^12 of
+/// them (at least 1,024 nodes of each function).
+constexpr int ShaderMaxPieceSearchSteps = 12;
+constexpr int ShaderMaxPieces = 1 << ShaderMaxPieceSearchSteps;
+/// Texels per piece in the transfer texture (the layout avrModel.glsl describes).
+constexpr int ShaderPieceTexels = 9;
+
+/// The smallest tolerance the GLSL integrator keeps in float: a smaller one is raised to it.
+/// Measured: at 3e-4 the GL path keeps epsilon on every ray of Marschner-Lobb, the spike and
+/// the band; at 1e-4 it misses it on 5-8% of them and spends 12-20 times the CPU path's
+/// evaluations (its estimates drown in round-off).
+constexpr double ShaderMinTolerance = 3e-4;
+
+/// Empty where the shader integrates at \p tolerance, else what it does instead.
+std::string ShaderToleranceWarning(double tolerance);
 
 /// What GL normalises an 8-bit integer texel by (k / 255 unsigned, k / 127 signed); VTK 9
 /// reads such texels as k / 256, and the shader corrects that (avr_texelMap).
@@ -33,6 +45,7 @@ struct ShaderSwitches
   bool Nearest = false;
   bool ExactInterpolation = true;
   bool EvaluationOutput = false;
+  int PieceSearchSteps = 1; // ShaderTables::PieceSearchSteps
 };
 
 /// The #define lines the GLSL files are compiled with.
@@ -42,27 +55,30 @@ std::string ShaderDefines(const ShaderSwitches& switches);
 /// the constants header and the shader files, the method's integrator only.
 struct ShaderSources
 {
-  std::string Constants, Model, Riemann, Adaptive, RayCast;
+  std::string Constants, Model, Riemann, Paper, Budget, RayCast;
 };
 std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSources& sources);
 
 /// The scene as the shader reads it. Table coordinates: VTK's tables span the data range.
 struct ShaderTables
 {
-  glm::ivec3 Dimensions{ 0 };     // points per axis
+  glm::ivec3 Dimensions{ 0 }; // points per axis
   glm::ivec3 BlockCount{ 0 };
-  std::vector<float> Blocks;      // per block: min, max, slope bound, empty (1) or not (0)
-  std::vector<float> Breakpoints; // sorted, padded to ShaderBreakpointSlots
-  int BreakpointCount = 0;        // more than ShaderMaxBreakpoints: the shader cannot take them
+  std::vector<float> Blocks;  // per block: min, max, slope bound, kind (AVR_BLOCK_*)
+  /// Per piece ShaderPieceTexels RGBA texels; rows padded to 2^PieceSearchSteps.
+  std::vector<float> Transfer;
+  int PieceCount = 0; // more than ShaderMaxPieces: the shader cannot take them
+  int PieceSearchSteps = 1;
+  int SharpKnots = 0;
   float TexelMap[2] = { 0.0f, 0.0f };
-  double TauMax = 0.0;            // tau at AVR_ALPHA_MAX, per world length
+  double UnitDistance = 1.0;
   double VoxelSize = 1.0;
 };
 
 /// \p range is the data range VTK's tables span; \p texelUnit the value GL normalises an
 /// integer texel by (one of the two above for 8-bit data, 0 for other types).
-ShaderTables MakeShaderTables(const Volume& field, const TransferFunction& transfer,
-  const double range[2], double texelUnit, double unitDistance);
+ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double texelUnit,
+  double unitDistance);
 
 /// A uniform's name and value (a scalar, a vector of 2 or 3, or an array of floats).
 struct ShaderUniform

@@ -1,15 +1,15 @@
 // The emission-absorption model on the GPU: the GLSL side of Rendering/Core/avrModel.h.
 // Pasted by vtkAdaptiveVolumeMapper into VTK's ray-cast fragment shader after VTK's own
-// declarations (computeOpacity, computeColor, the in_* uniforms), with avrConstants.h and the
-// mapper's own defines before it: the method switches, AVR_BREAKPOINT_SLOTS (the size of the
-// breakpoint array: 64) and AVR_NO_SLOPE_BOUND (a block slope that bounds nothing: nearest
-// reconstruction jumps).
+// declarations (the in_* uniforms), with avrConstants.h and the mapper's own defines before it:
+// the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function
+// pieces: their texture holds 2^steps rows) and AVR_NO_SLOPE_BOUND (a block slope that bounds
+// nothing: nearest reconstruction jumps).
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
-// 0 and 1 are the ends of the data range the transfer-function tables span); lengths are
-// dataset lengths, as the CPU path's world lengths; positions along a ray are t. GLSL has no
-// namespaces: the core's avr::Ray is avrRay here, and so on (VTK 9.5 declares a Ray of its own).
-
+// 0 and 1 are the ends of the data range); lengths are dataset lengths, as the CPU path's world
+// lengths; positions along a ray are t. GLSL has no namespaces: the core's avr::Ray is avrRay
+// here, and so on (VTK 9.5 declares a Ray of its own).
+//
 // Loops over a fixed few items are written out by hand here and in the integrators:
 // llvmpipe unrolls none and ends all of a shader's loops after 65535 iterations counted
 // together, which per-node loops would spend in a few thousand steps.
@@ -17,7 +17,6 @@
 // Float round-off of sums of halved steps, relative to the ray length (the C++ core's
 // StepRoundOff, for single precision: some 16 units in the last place of t).
 const float AVR_STEP_ROUND_OFF = 1e-6;
-
 
 // Set by the mapper when VTK binds an already built program (vtkAdaptiveVolumeMapper::
 // SetIntegratorUniforms). avr_uniformsFrame is the frame they were set for; avr_frame (a
@@ -35,13 +34,18 @@ uniform vec3 avr_dimensions;   // points per axis
 // Texel to table coordinate for 8-bit data (scale, bias), else (0, 0): VTK 9.1 reads an 8-bit
 // texel k / 255 as k / 256 (0.4% of the range off); other types are right to 1e-5.
 uniform vec2 avr_texelMap;
-uniform float avr_tauMax;      // tau at AVR_ALPHA_MAX, per dataset length
+uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset length
 // Min-max grid: per block of AVR_BLOCK_CELLS^3 cells, the scalar range, the bound on |grad s|
-// along a unit dataset length (AVR_NO_SLOPE_BOUND if none), and 1 where the opacity is zero
-// over the range.
+// along a unit dataset length (AVR_NO_SLOPE_BOUND if none), and its kind (AVR_BLOCK_*).
 uniform sampler3D avr_blocks;
 uniform vec3 avr_blockCount;
-uniform float avr_breakpoints[AVR_BREAKPOINT_SLOTS]; // sorted, table coordinates; 1e30 after
+// The transfer functions' pieces, a row each (avr::TransferFunction::Piece, in table
+// coordinates; rows past the last hold X = 1e30):
+//   0: X, Alpha, Slope, Tau        1: Color, TauBefore      2: ColorSlope, EndTau
+//   3: EmissionBefore, MaxTau      4: sharp and onset knots through the piece (SceneIndex)
+//   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
+uniform sampler2D avr_transfer;
+uniform int avr_sharpKnotCount; // sharp knots of the pieces: none, no block ranges to read
 
 // A ray clipped to the volume and to the depth buffer, in index coordinates (point i at i).
 struct avrRay
@@ -64,12 +68,13 @@ struct avrBlockRange
   float MinScalar;
   float MaxScalar;
   float MaxSlope;
+  float Kind; // the largest AVR_BLOCK_* of the blocks (AVR_BLOCK_SHARP: one holds a sharp knot)
 };
 
 // The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
 // plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
 // the opaque geometry in the depth buffer or a clipping plane (g_rayTermination).
-bool makeRay(out avrRay ray)
+bool avrMakeRay(out avrRay ray)
 {
   // g_dirStep is one in_sampleDistance of dataset length, in texture coordinates; texel i
   // is centred at (i + 0.5) / N.
@@ -104,13 +109,13 @@ bool makeRay(out avrRay ray)
   return t1 > t0;
 }
 
-vec3 indexAt(avrRay ray, float t)
+vec3 avrIndexAt(avrRay ray, float t)
 {
   return ray.IndexOrigin + t * ray.IndexDirection;
 }
 
 // A texel's value in table coordinates.
-float tableCoordinate(float texel)
+float avrTableCoordinate(float texel)
 {
 #if AVR_EXACT_TRILINEAR
   if (avr_texelMap.x != 0.0)
@@ -122,144 +127,300 @@ float tableCoordinate(float texel)
 }
 
 // The scalar at integer index i, in table coordinates.
-float pointScalar(ivec3 i)
+float avrPointScalar(ivec3 i)
 {
-  return tableCoordinate(texelFetch(in_volume[0], i, 0).r);
+  return avrTableCoordinate(texelFetch(in_volume[0], i, 0).r);
 }
 
 // The reconstructed scalar at continuous index coordinates (clamped to the grid), as
 // avr::Volume::Sample. A NaN corner makes the cell NaN, i.e. transparent.
-float sampleScalar(vec3 index)
+float avrSampleScalar(vec3 index)
 {
   vec3 g = clamp(index, vec3(0.0), max(avr_dimensions - 1.0, vec3(0.0)));
 #if AVR_NEAREST
-  return pointScalar(ivec3(floor(g + 0.5)));
+  return avrPointScalar(ivec3(floor(g + 0.5)));
 #elif AVR_EXACT_TRILINEAR
   ivec3 last = ivec3(avr_dimensions) - 1;
   ivec3 i0 = min(ivec3(g), max(last - 1, ivec3(0)));
   ivec3 i1 = min(i0 + 1, last);
   vec3 f = g - vec3(i0);
-  float c00 = mix(pointScalar(ivec3(i0.x, i0.y, i0.z)), pointScalar(ivec3(i1.x, i0.y, i0.z)), f.x);
-  float c10 = mix(pointScalar(ivec3(i0.x, i1.y, i0.z)), pointScalar(ivec3(i1.x, i1.y, i0.z)), f.x);
-  float c01 = mix(pointScalar(ivec3(i0.x, i0.y, i1.z)), pointScalar(ivec3(i1.x, i0.y, i1.z)), f.x);
-  float c11 = mix(pointScalar(ivec3(i0.x, i1.y, i1.z)), pointScalar(ivec3(i1.x, i1.y, i1.z)), f.x);
+  float c00 = mix(avrPointScalar(ivec3(i0.x, i0.y, i0.z)), avrPointScalar(ivec3(i1.x, i0.y, i0.z)), f.x);
+  float c10 = mix(avrPointScalar(ivec3(i0.x, i1.y, i0.z)), avrPointScalar(ivec3(i1.x, i1.y, i0.z)), f.x);
+  float c01 = mix(avrPointScalar(ivec3(i0.x, i0.y, i1.z)), avrPointScalar(ivec3(i1.x, i0.y, i1.z)), f.x);
+  float c11 = mix(avrPointScalar(ivec3(i0.x, i1.y, i1.z)), avrPointScalar(ivec3(i1.x, i1.y, i1.z)), f.x);
   return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
 #else
   // The texture unit's filtering, as the stock mapper: cheaper, with coarser weights (see
   // the mapper's header).
-  return tableCoordinate(texture3D(in_volume[0], (g + 0.5) / avr_dimensions).r);
+  return avrTableCoordinate(texture3D(in_volume[0], (g + 0.5) / avr_dimensions).r);
 #endif
 }
 
+// --- the transfer functions' pieces (avr::TransferFunction) --------------------------------
+
+vec4 avrPieceTexel(int piece, int column)
+{
+  return texelFetch(avr_transfer, ivec2(column, piece), 0);
+}
+
+// One halving of the search below: the piece grows by step where the next one starts <= s.
+int avrSearchStep(int piece, int step, float s)
+{
+  return avrPieceTexel(piece + step, 0).x <= s ? piece + step : piece;
+}
+
+// The last piece whose start is <= s; the first piece reaches to -infinity. A binary search
+// over the 2^AVR_PIECE_SEARCH_STEPS rows, written out (up to 4096 pieces).
+int avrPieceOf(float s)
+{
+  int piece = 0;
+#if AVR_PIECE_SEARCH_STEPS > 11
+  piece = avrSearchStep(piece, 2048, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 10
+  piece = avrSearchStep(piece, 1024, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 9
+  piece = avrSearchStep(piece, 512, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 8
+  piece = avrSearchStep(piece, 256, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 7
+  piece = avrSearchStep(piece, 128, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 6
+  piece = avrSearchStep(piece, 64, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 5
+  piece = avrSearchStep(piece, 32, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 4
+  piece = avrSearchStep(piece, 16, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 3
+  piece = avrSearchStep(piece, 8, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 2
+  piece = avrSearchStep(piece, 4, s);
+#endif
+#if AVR_PIECE_SEARCH_STEPS > 1
+  piece = avrSearchStep(piece, 2, s);
+#endif
+  return avrSearchStep(piece, 1, s);
+}
+
+// The piece s lies in where hint is not it (as avr::TransferFunction::PieceOf(s, hint)).
+int avrPieceOf(float s, int hint)
+{
+  bool holds = hint >= 0 && (hint == 0 || avrPieceTexel(hint, 0).x <= s) &&
+    s < avrPieceTexel(hint + 1, 0).x;
+  return holds ? hint : avrPieceOf(s);
+}
+
+// The transfer functions at s as the budget control reads them (avr::TransferFunction::Point):
+// tau and C, and the integrals of tau and C tau from the start of the piece s lies in.
+struct avrPoint
+{
+  float Scalar;
+  float Tau;
+  vec3 Color;
+  int Piece; // < 0: s is NaN
+  float Offset; // s - X of its piece
+  float TauIntegral;
+  vec3 EmissionIntegral;
+};
+
+// Along a piece 1 - alpha = (1 - Alpha)(1 - q x), x = (s - X) / y in [0, 1], q = Slope y /
+// (1 - Alpha), so that tau = Tau - ln(1 - q x) / u: the point's tau and integrals.
+avrPoint avrTransferAt(float s)
+{
+  avrPoint p = avrPoint(s, 0.0, vec3(0.0), -1, 0.0, 0.0, vec3(0.0));
+  if (isnan(s))
+  {
+    return p; // non-finite data is transparent
+  }
+  p.Piece = avrPieceOf(s);
+  vec4 head = avrPieceTexel(p.Piece, 0); // X, Alpha, Slope, Tau
+  vec3 color = avrPieceTexel(p.Piece, 1).rgb;
+  vec3 colorSlope = avrPieceTexel(p.Piece, 2).rgb;
+  float y = s - head.x;
+  p.Offset = y;
+  p.Color = color + colorSlope * y;
+  float q = head.z * y / (1.0 - head.y);
+  float logTerm, mean, moment; // -ln(1 - q), int_0^1 -ln(1 - q x) dx, and with x dx
+  if (abs(q) < AVR_SERIES_BELOW)
+  {
+    // sum q^n / n, q^n / (n (n + 1)), q^n / (n (n + 2)), n = 1..12, by Horner's rule.
+    logTerm = q * (1.0 + q * (1.0 / 2.0 + q * (1.0 / 3.0 + q * (1.0 / 4.0 + q * (1.0 / 5.0 +
+      q * (1.0 / 6.0 + q * (1.0 / 7.0 + q * (1.0 / 8.0 + q * (1.0 / 9.0 + q * (1.0 / 10.0 +
+      q * (1.0 / 11.0 + q / 12.0)))))))))));
+    mean = q * (1.0 / 2.0 + q * (1.0 / 6.0 + q * (1.0 / 12.0 + q * (1.0 / 20.0 + q * (1.0 / 30.0 +
+      q * (1.0 / 42.0 + q * (1.0 / 56.0 + q * (1.0 / 72.0 + q * (1.0 / 90.0 + q * (1.0 / 110.0 +
+      q * (1.0 / 132.0 + q / 156.0)))))))))));
+    moment = q * (1.0 / 3.0 + q * (1.0 / 8.0 + q * (1.0 / 15.0 + q * (1.0 / 24.0 + q * (1.0 / 35.0 +
+      q * (1.0 / 48.0 + q * (1.0 / 63.0 + q * (1.0 / 80.0 + q * (1.0 / 99.0 + q * (1.0 / 120.0 +
+      q * (1.0 / 143.0 + q / 168.0)))))))))));
+  }
+  else
+  {
+    float r = 1.0 - q;
+    logTerm = -log(r);
+    mean = 1.0 - r * logTerm / q;
+    moment = (0.75 - r * logTerm - r + 0.5 * r * r * logTerm + 0.25 * r * r) / (q * q);
+  }
+  if (head.z == 0.0)
+  {
+    logTerm = mean = moment = 0.0;
+  }
+  p.Tau = head.w + logTerm / avr_unitDistance;
+  p.TauIntegral = y * (head.w + mean / avr_unitDistance);
+  p.EmissionIntegral =
+    color * p.TauIntegral + colorSlope * (y * y * (0.5 * head.w + moment / avr_unitDistance));
+  return p;
+}
+
+// The means of tau and of C tau over the scalars from p to q: what a segment of a ray along
+// which s runs linearly from p to q absorbs and emits per unit length.
+void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
+{
+  if (p.Piece < 0 || q.Piece < 0)
+  {
+    // Undefined data at an end: the segment is transparent.
+    tau = 0.0;
+    emission = vec3(0.0);
+    return;
+  }
+  float ds = q.Scalar - p.Scalar;
+  // Where the difference quotient would lose the digits it divides by (the integrals grow with
+  // the offsets into the pieces), the trapezoid rule in s is as exact.
+  if (abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
+  {
+    tau = 0.5 * (p.Tau + q.Tau);
+    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
+    return;
+  }
+  float dTau = q.TauIntegral - p.TauIntegral;
+  vec3 dEmission = q.EmissionIntegral - p.EmissionIntegral;
+  if (p.Piece != q.Piece)
+  {
+    vec4 qBefore = vec4(avrPieceTexel(q.Piece, 3).rgb, avrPieceTexel(q.Piece, 1).a);
+    vec4 pBefore = vec4(avrPieceTexel(p.Piece, 3).rgb, avrPieceTexel(p.Piece, 1).a);
+    dTau += qBefore.a - pBefore.a;
+    dEmission += qBefore.rgb - pBefore.rgb;
+  }
+  tau = max(dTau / ds, 0.0);
+  emission = max(dEmission / ds, vec3(0.0));
+}
+
+// tau on a piece at s (alpha linear, clamped).
+float avrTauOnPiece(int piece, float s)
+{
+  vec4 head = avrPieceTexel(piece, 0);
+  float alpha = clamp(head.y + head.z * (s - head.x), 0.0, AVR_ALPHA_MAX);
+  return -log(1.0 - alpha) / avr_unitDistance;
+}
+
+// The largest MaxTau of 2^level pieces from piece on (the sparse table).
+float avrMaxTauRun(int piece, int level)
+{
+  return avrPieceTexel(piece, 5 + level / 4)[level - 4 * (level / 4)];
+}
+
+// The largest tau over [lo, hi] (lo <= hi): at an end, at a knot between, or the largest
+// MaxTau of the pieces wholly inside. The hints are as avrPieceOf's, for lo and hi.
+float avrMaxTau(float lo, float hi, int loHint, int hiHint)
+{
+  int first = avrPieceOf(lo, loHint);
+  int last = avrPieceOf(hi, hiHint);
+  float m = max(avrTauOnPiece(first, lo), avrTauOnPiece(last, hi));
+  if (last > first)
+  {
+    m = max(m, max(avrPieceTexel(first, 2).a, avrPieceTexel(last, 0).w));
+  }
+  if (last > first + 1)
+  {
+    // Two runs of 2^level pieces cover first + 1 .. last - 1.
+    int count = last - first - 1;
+    int level = int(floor(log2(float(count)) + 1e-4));
+    m = max(m, max(avrMaxTauRun(first + 1, level), avrMaxTauRun(last - (1 << level), level)));
+  }
+  return m;
+}
+
+#if !AVR_EXACT_TRILINEAR
 // tau from VTK's opacity table, which holds 1 - (1 - alpha)^(in_sampleDistance / u): the
 // table's sample distance cancels. The series keeps small opacities exact in float.
-float tauFromTable(float alphaTable)
+float avrTauFromTable(float alphaTable)
 {
   float a = clamp(alphaTable, 0.0, 1.0);
   float optical = a < 1e-3 ? a * (1.0 + a * (0.5 + a / 3.0)) : -log(max(1.0 - a, 1e-30));
-  return min(optical / in_sampleDistance, avr_tauMax);
+  return min(optical / in_sampleDistance, -log(1.0 - AVR_ALPHA_MAX) / avr_unitDistance);
+}
+#endif
+
+// What one evaluation of the integrand gives (avr::Scene::Evaluate): the scalar, its
+// extinction and colour, from the pieces; with ExactInterpolation off from VTK's tables, as
+// the stock mapper reads them.
+avrSample avrEvaluate(avrRay ray, float t)
+{
+  float scalar = avrSampleScalar(avrIndexAt(ray, t));
+#if AVR_EXACT_TRILINEAR
+  avrPoint p = avrTransferAt(scalar);
+  return avrSample(p.Scalar, p.Tau, p.Color);
+#else
+  if (isnan(scalar))
+  {
+    return avrSample(scalar, 0.0, vec3(0.0));
+  }
+  float alpha = computeOpacity(vec4(scalar));
+  return avrSample(scalar, avrTauFromTable(alpha), computeColor(vec4(scalar), alpha).rgb);
+#endif
 }
 
-avrSample evaluate(avrRay ray, float t)
-{
-  avrSample s;
-  s.Scalar = sampleScalar(indexAt(ray, t));
-  if (isnan(s.Scalar))
-  {
-    s.Tau = 0.0;
-    s.Color = vec3(0.0);
-    return s;
-  }
-  vec4 scalar = vec4(s.Scalar);
-  float alpha = computeOpacity(scalar);
-  s.Tau = tauFromTable(alpha);
-  s.Color = computeColor(scalar, alpha).rgb;
-  return s;
-}
+// --- the min-max grid ----------------------------------------------------------------------
 
 // The block ahead of index point g along direction d: on a face, the one the ray enters.
-ivec3 blockAt(vec3 g, vec3 d)
+ivec3 avrBlockAt(vec3 g, vec3 d)
 {
   vec3 c = g / float(AVR_BLOCK_CELLS);
   vec3 b = mix(floor(c), ceil(c) - 1.0, lessThan(d, vec3(0.0)));
   return ivec3(clamp(b, vec3(0.0), avr_blockCount - 1.0));
 }
 
-// Adds block b0 + offset (clamped to b1) to the range r.
-void unionBlock(inout avrBlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
+// Adds block b0 + offset (clamped to b1) to the blocks r.
+void avrUnionBlock(inout avrBlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
 {
   vec4 b = texelFetch(avr_blocks, min(b0 + offset, b1), 0);
   r.MinScalar = min(r.MinScalar, b.x);
   r.MaxScalar = max(r.MaxScalar, b.y);
   r.MaxSlope = max(r.MaxSlope, b.z);
+  r.Kind = max(r.Kind, b.w);
 }
 
-// Union of the ranges of the blocks overlapping the index-space box [lo, hi]. Unlike the C++
-// (any box), at most two blocks per axis, written out: a wider box gets the range that bounds
-// nothing (the guard then halves the step).
-avrBlockRange getRange(vec3 lo, vec3 hi)
+// The blocks the index-space box [lo, hi] overlaps: at most two per axis, written out, a wider
+// box bounding nothing (as the C++'s stepBlocks).
+avrBlockRange avrStepBlocks(vec3 lo, vec3 hi)
 {
-  ivec3 last = ivec3(avr_blockCount) - 1;
-  ivec3 b0 = clamp(ivec3(floor(lo / float(AVR_BLOCK_CELLS))), ivec3(0), last);
-  ivec3 b1 = clamp(ivec3(floor(hi / float(AVR_BLOCK_CELLS))), ivec3(0), last);
+  ivec3 b0 = ivec3(floor(lo / float(AVR_BLOCK_CELLS)));
+  ivec3 b1 = ivec3(floor(hi / float(AVR_BLOCK_CELLS)));
   if (any(greaterThan(b1 - b0, ivec3(1))))
   {
-    return avrBlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND);
+    return avrBlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND, float(AVR_BLOCK_SHARP));
   }
-  avrBlockRange r = avrBlockRange(1e30, -1e30, 0.0);
-  unionBlock(r, b0, b1, ivec3(0, 0, 0));
-  unionBlock(r, b0, b1, ivec3(1, 0, 0));
-  unionBlock(r, b0, b1, ivec3(0, 1, 0));
-  unionBlock(r, b0, b1, ivec3(1, 1, 0));
-  unionBlock(r, b0, b1, ivec3(0, 0, 1));
-  unionBlock(r, b0, b1, ivec3(1, 0, 1));
-  unionBlock(r, b0, b1, ivec3(0, 1, 1));
-  unionBlock(r, b0, b1, ivec3(1, 1, 1));
+  ivec3 last = ivec3(avr_blockCount) - 1;
+  b0 = clamp(b0, ivec3(0), last);
+  b1 = clamp(b1, ivec3(0), last);
+  avrBlockRange r = avrBlockRange(1e30, -1e30, 0.0, float(AVR_BLOCK_PLAIN));
+  avrUnionBlock(r, b0, b1, ivec3(0, 0, 0));
+  avrUnionBlock(r, b0, b1, ivec3(1, 0, 0));
+  avrUnionBlock(r, b0, b1, ivec3(0, 1, 0));
+  avrUnionBlock(r, b0, b1, ivec3(1, 1, 0));
+  avrUnionBlock(r, b0, b1, ivec3(0, 0, 1));
+  avrUnionBlock(r, b0, b1, ivec3(1, 0, 1));
+  avrUnionBlock(r, b0, b1, ivec3(0, 1, 1));
+  avrUnionBlock(r, b0, b1, ivec3(1, 1, 1));
   return r;
-}
-
-// One halving of the binary search below: count grows by step if the breakpoint there is
-// below x (or equal to it, with orEqual).
-int searchStep(int count, int step, float x, bool orEqual)
-{
-  float b = avr_breakpoints[count + step - 1];
-  return (b < x || (orEqual && b == x)) ? count + step : count;
-}
-
-// How many breakpoints are <= x (orEqual) or < x, by binary search over the 64 sorted slots
-// (unused ones hold 1e30): six halvings.
-int countBreakpointsBelow(float x, bool orEqual)
-{
-  int count = searchStep(0, AVR_BREAKPOINT_SLOTS >> 1, x, orEqual);
-  count = searchStep(count, AVR_BREAKPOINT_SLOTS >> 2, x, orEqual);
-  count = searchStep(count, AVR_BREAKPOINT_SLOTS >> 3, x, orEqual);
-  count = searchStep(count, AVR_BREAKPOINT_SLOTS >> 4, x, orEqual);
-  count = searchStep(count, AVR_BREAKPOINT_SLOTS >> 5, x, orEqual);
-  return searchStep(count, AVR_BREAKPOINT_SLOTS >> 6, x, orEqual);
-}
-
-// The smallest breakpoint above x (1e30 if none) and the largest below it (-1e30 if none).
-float breakpointAbove(float x)
-{
-  return avr_breakpoints[countBreakpointsBelow(x, true)];
-}
-
-float breakpointBelow(float x)
-{
-  int count = countBreakpointsBelow(x, false);
-  return count > 0 ? avr_breakpoints[count - 1] : -1e30;
-}
-
-// True if a breakpoint lies in the open interval (lo, hi).
-bool hasBreakpointIn(float lo, float hi)
-{
-  return breakpointAbove(lo) < hi;
-}
-
-// True if a breakpoint lies in (lo, hi) but outside [seenLo, seenHi].
-bool hasUnseenBreakpoint(float lo, float hi, float seenLo, float seenHi)
-{
-  return hasBreakpointIn(lo, min(seenLo, hi)) || hasBreakpointIn(max(seenHi, lo), hi);
 }
 
 // What an integrator returns, as avr::RayResult.

@@ -8,9 +8,9 @@ void avrCastRay()
   }
   avrRay ray;
   avrRayResult r = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
-  if (makeRay(ray))
+  if (avrMakeRay(ray))
   {
-    r = integrateRay(ray);
+    r = avrIntegrateRay(ray);
   }
 #if AVR_OUTPUT_EVALUATIONS
   // Counts instead of colour, added by blending to a black background (alpha 0): evaluations,

@@ -2,7 +2,7 @@
 // AVR_RIEMANN_STOCK selects VTK's placement (first sample one step in, every step full length),
 // else midpoint samples with a clipped last step.
 
-avrRayResult integrateRiemann(avrRay ray)
+avrRayResult avrIntegrateRiemann(avrRay ray)
 {
   avrRayResult result = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false); // Riemann has no estimate
   float h = avr_riemannStep;
@@ -33,7 +33,7 @@ avrRayResult integrateRiemann(avrRay ray)
     float w = min(h, ray.T1 - a);
     float t = a + 0.5 * w;
 #endif
-    avrSample s = evaluate(ray, t);
+    avrSample s = avrEvaluate(ray, t);
     ++result.Evaluations;
     float transmit = exp(-s.Tau * w); // (1 - alpha)^(w / u), VTK's correction
     color += T * (1.0 - transmit) * s.Color;
@@ -45,7 +45,7 @@ avrRayResult integrateRiemann(avrRay ray)
   return result;
 }
 
-avrRayResult integrateRay(avrRay ray)
+avrRayResult avrIntegrateRay(avrRay ray)
 {
-  return integrateRiemann(ray);
+  return avrIntegrateRiemann(ray);
 }

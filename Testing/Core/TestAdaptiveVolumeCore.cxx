@@ -85,7 +85,9 @@ RayResult Integrate(const Volume& v, const TransferFunction& t, const glm::dvec3
   {
     return RayResult{};
   }
-  return IntegrateRay(Scene{ &v, &t }, ray, s);
+  SceneIndex index;
+  index.Build(v, t);
+  return IntegrateRay(Scene{ &v, &t, &index }, ray, s);
 }
 
 // Least-squares slope of log(error) against log(h).

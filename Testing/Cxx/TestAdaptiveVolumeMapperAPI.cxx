@@ -106,16 +106,18 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   Expect(program && spy->Program == program && Difference(first, finer) > 0.0,
     "new tolerance and step: new image, same shader program");
   auto source = [&spy]() { return std::string(spy->Program->GetFragmentShader()->GetSource()); };
-  Expect(source().find("integrateAdaptive") != std::string::npos &&
-      source().find("integrateRiemann") == std::string::npos,
-    "the adaptive shader holds no Riemann code");
+  Expect(source().find("avrIntegrateBudget") != std::string::npos &&
+      source().find("avrIntegrateRiemann") == std::string::npos &&
+      source().find("avrIntegratePaper") == std::string::npos,
+    "the budget control's shader holds no Riemann or paper code");
   mapper->SetIntegrationMethodToDecoupled();
   scene.Colour();
   Expect(spy->Program != program, "new method: new shader program");
   mapper->SetIntegrationMethodToRiemann();
   scene.Colour();
-  Expect(source().find("integrateRiemann") != std::string::npos &&
-      source().find("integrateAdaptive") == std::string::npos,
+  Expect(source().find("avrIntegrateRiemann") != std::string::npos &&
+      source().find("avrIntegrateBudget") == std::string::npos &&
+      source().find("avrIntegratePaper") == std::string::npos,
     "the Riemann shader holds no adaptive code");
 
   // A user's own replacement on another tag: halve the colour at the end of the ray cast.
@@ -170,7 +172,7 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
     {
       if (gpu->GetComponent(p, 3) == 0.0)
       {
-        discarded += cpu->GetComponent(p, 3) > avrtest::FloatAndTableFloor ? 1 : 0;
+        discarded += cpu->GetComponent(p, 3) > avrtest::FloatFloor ? 1 : 0;
         continue;
       }
       double off = 0.0;
@@ -179,7 +181,7 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
         off = std::max(off, std::abs(gpu->GetComponent(p, c) - cpu->GetComponent(p, c)));
       }
       ++drawn;
-      drawnOff += off > 0.005 + avrtest::FloatAndTableFloor ? 1 : 0;
+      drawnOff += off > 0.005 + avrtest::FloatFloor ? 1 : 0;
     }
     std::printf("  clipped: %lld pixels drawn, %lld of them off; %lld discarded\n",
       static_cast<long long>(drawn), static_cast<long long>(drawnOff),

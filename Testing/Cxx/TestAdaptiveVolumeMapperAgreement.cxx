@@ -1,19 +1,37 @@
-// The GPU mapper against the CPU reference of the same view, read back as float: on
-// Marschner-Lobb 64^3 (smooth transfer function, perspective) and on the MRI head (parallel),
-// coupled and decoupled keep at least 99% of covered pixels within epsilon + the float and
-// table floor in every channel, at epsilon = 0.01, 0.005 and 0.001, with no truncated ray, at
-// about the CPU path's cost; the paper's control gives the CPU path's image of that control.
-// Also printed: the floor itself (GPU and CPU integrating the same midpoint sum) and what the
-// texture unit's own filtering (ExactInterpolationOff) does.
+// The GPU mapper against the CPU path, read back as float, on Marschner-Lobb 64^3 (smooth,
+// perspective), the MRI head (parallel), the opacity spike and the alpha = 1 band:
+// - the same midpoint sum on both paths agrees to float (the transfer functions are evaluated
+//   from their nodes on both): the floor, printed and bounded;
+// - coupled and decoupled under the budget control keep at least 99.9% of covered pixels
+//   within epsilon + avrtest::FloatFloor of the reference in every channel, at epsilon = 0.01,
+//   0.005 and 0.001, with no truncated ray, at the CPU path's cost on average (the share of
+//   pixels whose rays took the very same steps is printed);
+// - the paper control gives the CPU path's image of that control, ray for ray.
 #include "avrMapperTestScene.h"
 
 namespace
 {
-constexpr double RequiredFraction = 0.99;
+constexpr double RequiredFraction = 0.999;
 const double Tolerances[3] = { 0.01, 0.005, 0.001 };
-// The GPU path evaluates the same algorithm in float: its cost may differ from the CPU
-// path's, but not by more than this factor.
-constexpr double CostRatioBound = 1.5;
+// GPU and CPU integrate the same algorithm, the GPU in float: their mean cost per ray differs
+// by round-off decisions only (measured: under 3% on these scenes at these tolerances).
+constexpr double CostRatioBound = 1.05;
+// The same midpoint sum on both paths (measured: 6e-5 at most, on the spike).
+constexpr double MidpointFloorBound = 1e-4;
+// The paper control on both paths (measured: 1.2e-4 at most, on the spike; the same steps on
+// every ray).
+constexpr double PaperFloorBound = 2e-4;
+constexpr double PaperSameSteps = 0.99;
+
+vtkSmartPointer<vtkImageData> Cpu(avrtest::Scene& scene, vtkAdaptiveVolumeMapper* settings)
+{
+  vtkSmartPointer<vtkAdaptiveVolumeIntegrator> cpu = scene.Integrator();
+  cpu->SetIntegrationMethod(settings->GetIntegrationMethod());
+  cpu->SetErrorControl(settings->GetErrorControl());
+  cpu->SetTolerance(settings->GetTolerance());
+  cpu->SetRiemannStep(settings->GetRiemannStep());
+  return avrtest::Scene::Run(cpu);
+}
 
 int Check(const char* name, vtkImageData* data, const char* preset, int size, bool parallel)
 {
@@ -27,104 +45,69 @@ int Check(const char* name, vtkImageData* data, const char* preset, int size, bo
 
   // The floor: the same midpoint sum on both paths, with early termination too late to
   // matter (else a ray may stop one step apart on the two paths).
-  double floor = 0.0;
-  {
-    constexpr double LateTermination = 1e-5;
-    vtkNew<vtkAdaptiveVolumeIntegrator> cpu;
-    cpu->SetInputData(data);
-    cpu->SetVolumeProperty(property);
-    cpu->SetCamera(scene.Renderer->GetActiveCamera());
-    cpu->SetOutputSize(size, size);
-    cpu->SetIntegrationMethodToRiemann();
-    cpu->SetRiemannStep(0.1);
-    cpu->SetTolerance(LateTermination);
-    cpu->Update();
-    scene.Mapper->SetIntegrationMethodToRiemann();
-    scene.Mapper->SetRiemannStep(0.1);
-    scene.Mapper->SetTolerance(LateTermination);
-    vtkSmartPointer<vtkImageData> gpu = scene.Colour();
-    avrtest::Agreement("floor: GPU vs CPU, Riemann h = 0.1", gpu, cpu->GetOutput(), 0.0);
-    floor = avrtest::MaxDifference(gpu, cpu->GetOutput());
-  }
+  scene.Mapper->SetIntegrationMethodToRiemann();
+  scene.Mapper->SetRiemannStep(0.1);
+  scene.Mapper->SetTolerance(1e-5);
+  const double floor = avrtest::MaxDifference(scene.Colour(), Cpu(scene, scene.Mapper));
+  std::printf("  floor: GPU vs CPU, Riemann h = 0.1: max %.2e %s\n", floor,
+    floor <= MidpointFloorBound ? "" : "FAILED");
+  failures += floor <= MidpointFloorBound ? 0 : 1;
 
   for (int method : { vtkAdaptiveVolumeMapper::COUPLED, vtkAdaptiveVolumeMapper::DECOUPLED })
   {
     scene.Mapper->SetIntegrationMethod(method);
-    vtkNew<vtkAdaptiveVolumeIntegrator> cpu;
-    cpu->SetInputData(data);
-    cpu->SetVolumeProperty(property);
-    cpu->SetCamera(scene.Renderer->GetActiveCamera());
-    cpu->SetOutputSize(size, size);
-    cpu->SetIntegrationMethod(method);
     for (double eps : Tolerances)
     {
       scene.Mapper->SetTolerance(eps);
-      cpu->SetTolerance(eps);
-      cpu->Update();
-      vtkNew<vtkAdaptiveVolumeImageComparison> cost;
-      cost->Compare(cpu->GetOutput(), reference, eps);
+      vtkSmartPointer<vtkImageData> cpu = Cpu(scene, scene.Mapper);
       int truncated = 0;
-      const double gpuCost = scene.Evaluations(reference, &truncated);
-      char label[128];
-      std::snprintf(label, sizeof(label), "%s eps %-5g (%4.0f evals/ray, CPU %4.0f)",
-        scene.Mapper->GetIntegrationMethodAsString(), eps, gpuCost, cost->GetMeanEvaluations());
+      vtkSmartPointer<vtkImageData> gpu = scene.ColourAndEvaluations(&truncated);
+      vtkNew<vtkAdaptiveVolumeImageComparison> cpuCost, gpuCost;
+      cpuCost->Compare(cpu, reference, eps);
+      gpuCost->Compare(gpu, reference, eps);
+      const double ratio = gpuCost->GetMeanEvaluations() / cpuCost->GetMeanEvaluations();
+      char label[160];
+      std::snprintf(label, sizeof(label), "%s eps %-5g (%4.0f evals/ray, CPU %4.0f, same on %3.0f%%)",
+        scene.Mapper->GetIntegrationMethodAsString(), eps, gpuCost->GetMeanEvaluations(),
+        cpuCost->GetMeanEvaluations(), 100.0 * avrtest::SameEvaluations(gpu, cpu, reference));
       const double within = avrtest::Agreement(label, scene.Colour(), reference, eps);
-      if (within < RequiredFraction || truncated > 0 ||
-        gpuCost > CostRatioBound * cost->GetMeanEvaluations() ||
-        cost->GetMeanEvaluations() > CostRatioBound * gpuCost)
+      if (within < RequiredFraction || truncated > 0 || ratio > CostRatioBound ||
+        1.0 / ratio > CostRatioBound)
       {
-        std::printf("    FAILED (%d truncated rays)\n", truncated);
+        std::printf("    FAILED (%d truncated rays, cost ratio %.3f)\n", truncated, ratio);
         ++failures;
       }
     }
   }
 
-  // The paper's control is the same algorithm on both paths too: the GPU image against the CPU
-  // image of that control (not the reference: the control misses epsilon by design), within
-  // the floor just measured.
-  {
-    scene.Mapper->SetErrorControlToPaper();
-    scene.Mapper->SetTolerance(Tolerances[1]);
-    vtkNew<vtkAdaptiveVolumeIntegrator> cpu;
-    cpu->SetInputData(data);
-    cpu->SetVolumeProperty(property);
-    cpu->SetCamera(scene.Renderer->GetActiveCamera());
-    cpu->SetOutputSize(size, size);
-    cpu->SetErrorControlToPaper();
-    cpu->SetTolerance(Tolerances[1]);
-    cpu->Update();
-    vtkNew<vtkAdaptiveVolumeImageComparison> cost;
-    cost->Compare(cpu->GetOutput(), reference, 1.0);
-    int truncated = 0;
-    const double gpuCost = scene.Evaluations(reference, &truncated);
-    char label[128];
-    std::snprintf(label, sizeof(label), "paper control vs CPU paper (%4.0f evals/ray, CPU %4.0f)",
-      gpuCost, cost->GetMeanEvaluations());
-    const double within = avrtest::Agreement(label, scene.Colour(), cpu->GetOutput(), 0.0, floor);
-    if (within < RequiredFraction || truncated > 0 ||
-      gpuCost > CostRatioBound * cost->GetMeanEvaluations() ||
-      cost->GetMeanEvaluations() > CostRatioBound * gpuCost)
-    {
-      std::printf("    FAILED (%d truncated rays)\n", truncated);
-      ++failures;
-    }
-    scene.Mapper->SetErrorControlToBudget();
-  }
-
-  // The texture unit's filtering, for comparison (not asserted).
+  // The paper control: the GPU image against the CPU image of that control (not the
+  // reference: the control misses epsilon by design), ray for ray.
   scene.Mapper->SetIntegrationMethodToCoupled();
-  scene.Mapper->SetTolerance(Tolerances[2]);
-  scene.Mapper->ExactInterpolationOff();
-  avrtest::Agreement("Coupled eps 0.001, texture-unit filtering", scene.Colour(), reference,
-    Tolerances[2]);
+  scene.Mapper->SetErrorControlToPaper();
+  scene.Mapper->SetTolerance(Tolerances[1]);
+  {
+    vtkSmartPointer<vtkImageData> cpu = Cpu(scene, scene.Mapper);
+    int truncated = 0;
+    vtkSmartPointer<vtkImageData> gpu = scene.ColourAndEvaluations(&truncated);
+    const double same = avrtest::SameEvaluations(gpu, cpu, reference);
+    const double difference = avrtest::MaxDifference(scene.Colour(), cpu);
+    const bool ok = difference <= PaperFloorBound && same >= PaperSameSteps && truncated == 0;
+    std::printf("  paper control vs CPU paper: max %.2e, the same evaluations on %.1f%% %s\n",
+      difference, 100.0 * same, ok ? "" : "FAILED");
+    failures += ok ? 0 : 1;
+  }
+  scene.Mapper->SetErrorControlToBudget();
   return failures;
 }
 } // namespace
 
 int TestAdaptiveVolumeMapperAgreement(int, char*[])
 {
-  int failures = Check("Marschner-Lobb 64^3", avrtest::MarschnerLobb(64), "MarschnerLobbSmooth", 96, false);
-  failures += Check("MRI head (ch2)", avrtest::Head(), "MRIHead", 56, true);
+  vtkSmartPointer<vtkImageData> ml = avrtest::MarschnerLobb(64);
+  int failures = Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSmooth", 64, false);
+  failures += Check("MRI head (ch2)", avrtest::Head(), "MRIHead", 48, true);
+  failures += Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSpike", 48, true);
+  failures += Check("Marschner-Lobb 64^3", ml, "OpaqueBand", 48, true);
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
 }

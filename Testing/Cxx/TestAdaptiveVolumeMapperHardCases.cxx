@@ -1,37 +1,34 @@
 // Hard cases on the GPU path, each against the CPU reference of the same view (Marschner-Lobb
-// 64^3, 64 x 64, coupled): the spike transfer function, an alpha = 1 band, NaN scalars, a tiny
-// epsilon (it finishes: MaxStepsPerRay bounds every ray, and bounded rays are reported), and
-// a single-slice volume (a slab one spacing thick, as on the CPU path).
+// 64^3, 64 x 64, coupled): the spike transfer function, an alpha = 1 band, a tolerance below
+// what float keeps (raised to it, with one warning; MaxStepsPerRay bounds every ray, and
+// bounded rays are reported), NaN scalars, and a single-slice volume (a slab one spacing
+// thick, as on the CPU path), and transfer functions of 1,024 opacity and 256 colour nodes, as
+// colour maps bring (adaptive, not the stock fallback, at the cost of the curve they sample).
 #include "avrMapperTestScene.h"
 
-#include "vtkFloatArray.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkExtractVOI.h"
+#include "vtkFloatArray.h"
+#include "vtkOutputWindow.h"
+#include "vtkPiecewiseFunction.h"
 
 #include <cmath>
 #include <limits>
 
 namespace
 {
-constexpr double RequiredFraction = 0.99;
-// VTK's opacity table is linear between entries (at least 1024 over the data range): the spike,
-// 0.02 of the range wide, spans some 20 of them and its peak falls between two. Measured here as the difference of GPU
-// and CPU integrating the same midpoint sum; it must stay below this.
-constexpr double SpikeTableFloorBound = 0.02;
-// The band's ramp into alpha = 1 is steep in tau = -ln(1 - alpha): the table's linear
-// interpolation of alpha there is not the model's.
-constexpr double BandTableFloorBound = 0.02;
+constexpr double RequiredFraction = 0.999;
+// The same midpoint sum on both paths, the transfer functions evaluated from their nodes on
+// both (measured at h = 0.05: 1.4e-4 on the spike, 9e-5 on the band).
+constexpr double MidpointFloorBound = 2e-4;
 
-// The floor of the GPU path in this view: the largest difference of GPU and CPU integrating the
-// same midpoint sum (h = 0.05, termination too late to matter). Leaves the mapper coupled.
-double TableFloor(avrtest::Scene& scene)
+// The largest difference of GPU and CPU integrating the same midpoint sum (h = 0.05,
+// termination too late to matter). Leaves the mapper coupled.
+double MidpointFloor(avrtest::Scene& scene)
 {
   constexpr double Step = 0.05, LateTermination = 1e-5;
-  vtkNew<vtkAdaptiveVolumeIntegrator> cpu;
-  cpu->SetInputData(scene.Mapper->GetInput());
-  cpu->SetVolumeProperty(scene.Volume->GetProperty());
-  cpu->SetCamera(scene.Renderer->GetActiveCamera());
-  const int* size = scene.Window->GetSize();
-  cpu->SetOutputSize(size[0], size[1]);
+  vtkSmartPointer<vtkAdaptiveVolumeIntegrator> cpu = scene.Integrator();
   cpu->SetIntegrationMethodToRiemann();
   cpu->SetRiemannStep(Step);
   cpu->SetTolerance(LateTermination);
@@ -44,17 +41,16 @@ double TableFloor(avrtest::Scene& scene)
   return floor;
 }
 
-// Agreement at eps + floor, no truncated ray: true if it holds.
-bool Agrees(avrtest::Scene& scene, vtkImageData* reference, const char* what, double eps,
-  double floor = avrtest::FloatAndTableFloor)
+// Agreement at eps + avrtest::FloatFloor, no truncated ray: true if it holds.
+bool Agrees(avrtest::Scene& scene, vtkImageData* reference, const char* what, double eps)
 {
   scene.Mapper->SetTolerance(eps);
   int truncated = 0;
   const double cost = scene.Evaluations(reference, &truncated);
   char label[96];
   std::snprintf(label, sizeof(label), "%s, eps %g (%.0f evals/ray)", what, eps, cost);
-  const bool ok =
-    avrtest::Agreement(label, scene.Colour(), reference, eps, floor) >= RequiredFraction &&
+  const bool ok = avrtest::Agreement(label, scene.Colour(), reference,
+                    std::max(eps, vtkAdaptiveVolumeMapper::GetMinTolerance())) >= RequiredFraction &&
     truncated == 0;
   if (!ok)
   {
@@ -62,6 +58,14 @@ bool Agrees(avrtest::Scene& scene, vtkImageData* reference, const char* what, do
   }
   return ok;
 }
+
+// Counts the warnings an object gives.
+struct WarningCount : vtkCommand
+{
+  static WarningCount* New() { return new WarningCount; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
+  int Count = 0;
+};
 } // namespace
 
 int TestAdaptiveVolumeMapperHardCases(int, char*[])
@@ -69,34 +73,37 @@ int TestAdaptiveVolumeMapperHardCases(int, char*[])
   int failures = 0;
   vtkSmartPointer<vtkImageData> data = avrtest::MarschnerLobb(64);
 
-  // The spike: its table floor first.
+  // The spike and the band: their midpoint floors first.
+  for (const char* preset : { "MarschnerLobbSpike", "OpaqueBand" })
   {
-    vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property("MarschnerLobbSpike", data);
+    vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property(preset, data);
     avrtest::Scene scene(data, property, 64, 64);
     scene.View(30.0, 20.0, false);
-    const double floor = TableFloor(scene);
-    std::printf("  spike: table floor (GPU vs CPU, Riemann h = 0.05) %.4f\n", floor);
-    failures += floor <= SpikeTableFloorBound ? 0 : 1;
+    const double floor = MidpointFloor(scene);
+    std::printf("  %s: midpoint floor (GPU vs CPU, Riemann h = 0.05) %.2e\n", preset, floor);
+    failures += floor <= MidpointFloorBound ? 0 : 1;
     vtkSmartPointer<vtkImageData> reference = scene.Reference();
     for (double eps : { 0.01, 0.001 })
     {
-      failures += Agrees(scene, reference, "spike", eps, floor) ? 0 : 1;
+      failures += Agrees(scene, reference, preset, eps) ? 0 : 1;
     }
   }
 
-  // An alpha = 1 band, and the tiny epsilon on it.
+  // A tolerance below what float keeps, on the band: raised to it, with one warning.
   {
     vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property("OpaqueBand", data);
     avrtest::Scene scene(data, property, 64, 64);
     scene.View(30.0, 20.0, false);
-    const double floor = TableFloor(scene);
-    std::printf("  alpha = 1 band: table floor (GPU vs CPU, Riemann h = 0.05) %.4f\n", floor);
-    failures += floor <= BandTableFloorBound ? 0 : 1;
     vtkSmartPointer<vtkImageData> reference = scene.Reference();
-    for (double eps : { 0.005, 1e-5 })
-    {
-      failures += Agrees(scene, reference, "alpha = 1 band", eps, floor) ? 0 : 1;
-    }
+    vtkNew<WarningCount> warnings;
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+    const bool agrees = Agrees(scene, reference, "alpha = 1 band", 1e-5);
+    scene.Colour();
+    vtkOutputWindow::GetInstance()->SetDisplayModeToDefault();
+    std::printf("  tolerance 1e-5: %d warning(s), integrated at %g\n", warnings->Count,
+      vtkAdaptiveVolumeMapper::GetMinTolerance());
+    failures += agrees && warnings->Count == 1 ? 0 : 1;
     // The step bound: a tiny budget of steps ends every ray, and each one says so.
     scene.Mapper->SetMaxStepsPerRay(20);
     int truncated = 0;
@@ -107,7 +114,7 @@ int TestAdaptiveVolumeMapperHardCases(int, char*[])
     {
       covered += counts->GetTuple1(p) > 0.0 ? 1 : 0;
     }
-    std::printf("  MaxStepsPerRay 20 at eps 1e-5: %d of %lld covered rays truncated\n", truncated,
+    std::printf("  MaxStepsPerRay 20: %d of %lld covered rays truncated\n", truncated,
       static_cast<long long>(covered));
     failures += truncated > covered / 2 ? 0 : 1;
   }
@@ -142,6 +149,53 @@ int TestAdaptiveVolumeMapperHardCases(int, char*[])
     scene.View(0.0, 30.0, false);
     vtkSmartPointer<vtkImageData> reference = scene.Reference();
     failures += Agrees(scene, reference, "single slice", 0.005) ? 0 : 1;
+  }
+  // Many nodes, as colour maps bring them: a smooth opacity curve sampled at 1,024 nodes and a
+  // colour map of 256 render adaptively, within epsilon, and cost what the same curve sampled
+  // at 64 nodes costs: a densely sampled curve is the smooth function it samples.
+  {
+    constexpr int ColourNodes = 256, FewNodes = 64, ManyNodes = 1024;
+    constexpr double CostGrowthBound = 1.1; // measured on the CPU path: 1.02 (16^2 rays)
+    double range[2];
+    data->GetPointData()->GetScalars()->GetRange(range);
+    auto sampled = [&](int nodes) {
+      vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property("MarschnerLobbSmooth", data);
+      vtkNew<vtkPiecewiseFunction> opacity;
+      for (int i = 0; i < nodes; ++i)
+      {
+        const double x = static_cast<double>(i) / (nodes - 1);
+        opacity->AddPoint(range[0] + x * (range[1] - range[0]), 0.1 * x * (1.0 + std::sin(40.0 * x)));
+      }
+      vtkNew<vtkColorTransferFunction> colour;
+      for (int i = 0; i < ColourNodes; ++i)
+      {
+        const double x = static_cast<double>(i) / (ColourNodes - 1);
+        colour->AddRGBPoint(range[0] + x * (range[1] - range[0]), x,
+          std::fabs(std::sin(7.0 * x)), 1.0 - x);
+      }
+      property->SetScalarOpacity(opacity);
+      property->SetColor(colour);
+      return property;
+    };
+    double cost[2] = { 0.0, 0.0 };
+    for (int n : { FewNodes, ManyNodes })
+    {
+      avrtest::Scene scene(data, sampled(n), 48, 48);
+      scene.View(30.0, 20.0, false);
+      vtkSmartPointer<vtkImageData> reference = scene.Reference();
+      char what[64];
+      std::snprintf(what, sizeof(what), "%d opacity nodes", n);
+      failures += Agrees(scene, reference, what, 0.005) ? 0 : 1;
+      int truncated = 0;
+      cost[n == ManyNodes] = scene.Evaluations(reference, &truncated);
+      const bool adaptive = std::string(scene.Mapper->GetFallbackReason()).empty();
+      std::printf("  %s: %s\n", what, adaptive ? "adaptive" : scene.Mapper->GetFallbackReason());
+      failures += adaptive ? 0 : 1;
+    }
+    const bool same = cost[1] <= CostGrowthBound * cost[0];
+    std::printf("  evaluations per ray, %d against %d nodes: %.2fx %s\n", ManyNodes, FewNodes,
+      cost[1] / cost[0], same ? "" : "FAILED");
+    failures += same ? 0 : 1;
   }
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;

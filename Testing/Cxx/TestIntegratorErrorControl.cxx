@@ -2,7 +2,8 @@
 // smooth and spike transfer functions: under the budget control, coupled and decoupled stay
 // within epsilon of the reference on at least 99.9% of rays in every channel, for epsilon in
 // {0.01, 0.005, 0.001}. Their cost is printed beside the largest Riemann step that reaches the
-// same accuracy; on the spike they must be cheaper. The paper control's numbers are printed.
+// same accuracy (4 voxels down to 0.005); on the spike they must be cheaper, and keep epsilon
+// where Riemann h = 0.1 does not. The paper control's numbers are printed.
 #include "vtkAdaptiveVolumeImageComparison.h"
 #include "vtkAdaptiveVolumeIntegrator.h"
 #include "vtkAdaptiveVolumePresets.h"
@@ -23,7 +24,10 @@ namespace
 {
 constexpr double RequiredFraction = 0.999;
 const double Tolerances[3] = { 0.01, 0.005, 0.001 };
-const double RiemannSteps[] = { 2.0, 1.0, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.025, 0.01, 0.005 };
+const double RiemannSteps[] = { 4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05,
+  0.025, 0.01, 0.005 };
+// The paper's finest step: on the spike it keeps no epsilon, where the budget control does.
+constexpr double PaperFinestStep = 0.1;
 
 struct Outcome
 {
@@ -134,12 +138,17 @@ int TestIntegratorErrorControl(int, char*[])
             std::printf("FAILED: fewer than 99.9%% of rays within eps\n");
             ++failures;
           }
-          // On the smooth function the midpoint Riemann sum is already within eps at a step
-          // the adaptive scheme cannot undercut with h_max = 2 (4 evaluations per 2 voxels):
-          // there the ratio is reported, not required.
-          if (std::string(preset) == "MarschnerLobbSpike" && !(riemannCost[k] > o.Evaluations))
+          // On the smooth function the coarsest midpoint Riemann sum within eps is cheaper
+          // (its errors cancel along the ray; the estimates that certify each step cannot know
+          // that): there the ratio is reported, not required. On the spike the budget control
+          // must be cheaper than the Riemann step of the same accuracy, and keep what Riemann
+          // at the paper's finest step does not.
+          if (std::string(preset) == "MarschnerLobbSpike" &&
+            (!(riemannCost[k] > o.Evaluations) ||
+              (riemannStep[k] >= PaperFinestStep && riemannStep[k] > 0.0)))
           {
-            std::printf("FAILED: no cheaper than the Riemann step of the same accuracy\n");
+            std::printf("FAILED: no cheaper than the Riemann step of the same accuracy, or "
+                        "Riemann h = %g keeps it\n", PaperFinestStep);
             ++failures;
           }
         }

@@ -32,13 +32,12 @@ namespace avrtest
 // Debian's mricron-data: the Colin27 T1 head, 181 x 217 x 181, 8-bit, 1 mm.
 constexpr const char* HeadFile = "/usr/share/mricron/templates/ch2.nii.gz";
 
-// What float arithmetic and VTK's tables add to a GPU image on top of the integrator's own
-// error, as an allowance beside epsilon: GPU and CPU integrating the same midpoint sum
-// (h = 0.1 voxels) differ by at most 0.0018 on Marschner-Lobb and 0.0015 on the head, by less
-// than 1e-4 on average, and by more than 0.001 on 8% and 1% of pixels
-// (TestAdaptiveVolumeMapperAgreement prints it); with this allowance the adaptive images keep
-// epsilon on 100% of pixels there.
-constexpr double FloatAndTableFloor = 1e-3;
+// What float arithmetic adds to a GPU image on top of the integrator's own error, as an
+// allowance beside epsilon: GPU and CPU integrating the same midpoint sum (h = 0.1 voxels)
+// differ by at most 6e-5 on Marschner-Lobb, the head, the spike and the band (the transfer
+// functions are evaluated from their nodes on both paths; TestAdaptiveVolumeMapperAgreement
+// prints it).
+constexpr double FloatFloor = 2e-4;
 
 inline vtkSmartPointer<vtkImageData> MarschnerLobb(int size)
 {
@@ -127,20 +126,30 @@ struct Scene
     return copy;
   }
 
+  // The window's float colour with the mapper's "Evaluations" per pixel, a copy; the number
+  // of truncated rays in \p truncated.
+  vtkSmartPointer<vtkImageData> ColourAndEvaluations(int* truncated)
+  {
+    this->Capture->SetMapper(this->Mapper);
+    vtkNew<vtkImageData> copy;
+    copy->DeepCopy(this->Capture->Capture());
+    *truncated = static_cast<int>(this->Capture->GetTruncatedRays());
+    this->Capture->SetMapper(nullptr);
+    return copy;
+  }
+
   // Mean evaluations per ray over the pixels \p reference covers; the number of truncated
   // rays in \p truncated.
   double Evaluations(vtkImageData* reference, int* truncated)
   {
-    this->Capture->SetMapper(this->Mapper);
     vtkNew<vtkAdaptiveVolumeImageComparison> comparison;
-    comparison->Compare(this->Capture->Capture(), reference, 1.0);
-    *truncated = static_cast<int>(this->Capture->GetTruncatedRays());
-    this->Capture->SetMapper(nullptr);
+    comparison->Compare(this->ColourAndEvaluations(truncated), reference, 1.0);
     return comparison->GetMeanEvaluations();
   }
 
   // The CPU reference image of the renderer's current view and size.
-  vtkSmartPointer<vtkImageData> Reference()
+  // The CPU path over this scene's data, property and view; the caller sets the method.
+  vtkSmartPointer<vtkAdaptiveVolumeIntegrator> Integrator()
   {
     vtkNew<vtkAdaptiveVolumeIntegrator> integrator;
     integrator->SetInputData(this->Mapper->GetInput());
@@ -148,11 +157,23 @@ struct Scene
     integrator->SetCamera(this->Renderer->GetActiveCamera());
     const int* size = this->Window->GetSize();
     integrator->SetOutputSize(size[0], size[1]);
-    integrator->SetIntegrationMethodToReference();
+    return integrator;
+  }
+
+  // The integrator's image, kept when the integrator runs again.
+  static vtkSmartPointer<vtkImageData> Run(vtkAdaptiveVolumeIntegrator* integrator)
+  {
     integrator->Update();
     vtkNew<vtkImageData> copy;
     copy->DeepCopy(integrator->GetOutput());
     return copy;
+  }
+
+  vtkSmartPointer<vtkImageData> Reference()
+  {
+    vtkSmartPointer<vtkAdaptiveVolumeIntegrator> integrator = this->Integrator();
+    integrator->SetIntegrationMethodToReference();
+    return Run(integrator);
   }
 };
 
@@ -172,10 +193,29 @@ inline double MaxDifference(vtkImageData* a, vtkImageData* b)
   return worst;
 }
 
-// Compares at tolerance + FloatAndTableFloor, prints the per-channel percentages within and
+// The fraction of the pixels \p reference covers on which two images hold the same
+// "Evaluations".
+inline double SameEvaluations(vtkImageData* a, vtkImageData* b, vtkImageData* reference)
+{
+  vtkDataArray* x = a->GetPointData()->GetArray("Evaluations");
+  vtkDataArray* y = b->GetPointData()->GetArray("Evaluations");
+  vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
+  vtkIdType same = 0, count = 0;
+  for (vtkIdType p = 0; p < covered->GetNumberOfTuples(); ++p)
+  {
+    if (covered->GetTuple1(p) > 0.0)
+    {
+      ++count;
+      same += x->GetTuple1(p) == y->GetTuple1(p) ? 1 : 0;
+    }
+  }
+  return count ? static_cast<double>(same) / count : 1.0;
+}
+
+// Compares at tolerance + FloatFloor, prints the per-channel percentages within and
 // the largest error, and returns the worst channel's fraction within.
 inline double Agreement(const std::string& label, vtkImageData* image, vtkImageData* reference,
-  double tolerance, double floor = FloatAndTableFloor)
+  double tolerance, double floor = FloatFloor)
 {
   vtkNew<vtkAdaptiveVolumeImageComparison> comparison;
   comparison->Compare(image, reference, tolerance + floor);

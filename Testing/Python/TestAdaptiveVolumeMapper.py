@@ -32,7 +32,7 @@ from adaptivevolume import vtkAdaptiveVolumeMapper
 
 BASELINES, TEMPORARY = (os.path.abspath(p) for p in sys.argv[1:3])
 THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
-FLOAT_AND_TABLE_FLOOR = 1e-3  # as the C++ tests (avrMapperTestScene.h)
+FLOAT_FLOOR = 2e-4  # as the C++ tests (avrMapperTestScene.h)
 REFERENCE = adaptivevolume.REFERENCE
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"  # Debian's mricron-data
 HEAD_PIXELS = 48
@@ -44,7 +44,7 @@ VTK_IDENTIFIERS = ("g_dirStep", "g_exit", "g_fragColor", "g_rayJitter", "g_rayOr
                    "in_volume_bias", "computeColor", "computeOpacity")
 TAG_MARKERS = {
     "//VTK::CustomUniforms::Dec": "uniform int avr_frame;",
-    "//VTK::ComputeRayDirection::Dec": "#define AVR_BREAKPOINT_SLOTS",
+    "//VTK::ComputeRayDirection::Dec": "#define AVR_PIECE_SEARCH_STEPS",
     "//VTK::Shading::Impl": "avrCastRay();",
 }
 
@@ -135,9 +135,9 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertEqual(m.GetErrorControlAsString(), "Budget")
         self.assertEqual((m.GetTolerance(), m.GetInitialStep(), m.GetMinStep(), m.GetMaxStep(),
                           m.GetRiemannStep(), m.GetMaxStepsPerRay()),
-                         (0.005, 0.5, 0.1, 2.0, 0.5, 1000000))
+                         (0.005, 0.5, 0.1, 3.0, 0.5, 1000000))
         self.assertEqual(m.GetExactInterpolation(), 1)
-        self.assertEqual(vtkAdaptiveVolumeMapper.GetMaxBreakpoints(), 63)
+        self.assertEqual(vtkAdaptiveVolumeMapper.GetMaxPieces(), 4096)
         printed = str(m)
         for line in ("IntegrationMethod: Coupled", "Tolerance: 0.005", "MinStep: 0.1 voxels",
                      "MaxStepsPerRay: 1000000", "ExactInterpolation: On"):
@@ -207,7 +207,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
             image, evaluations, truncated = adaptivevolume.capture_float(self.renderer,
                                                                          self.mapper)
             self.assertEqual(image.shape, (width * height, 4))
-            result = adaptivevolume.compare(image, reference, eps + FLOAT_AND_TABLE_FLOOR,
+            result = adaptivevolume.compare(image, reference, eps + FLOAT_FLOOR,
                                             covered)
             within = [1.0 - a for a in result["above"]]
             cpu, cpu_evaluations, _ = adaptivevolume.integrate_image(
@@ -215,10 +215,10 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
                 Tolerance=eps)
             print("eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%; evaluations "
                   "per ray GPU %.1f, CPU %.1f; truncated %d" % (
-                      (eps, FLOAT_AND_TABLE_FLOOR) + tuple(100 * w for w in within)
+                      (eps, FLOAT_FLOOR) + tuple(100 * w for w in within)
                       + (evaluations[covered].mean(), cpu_evaluations[covered].mean(),
                          truncated)))
-            self.assertGreaterEqual(min(within), 0.99)
+            self.assertGreaterEqual(min(within), 0.999)
             self.assertEqual(truncated, 0)
             self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
                                 - 1.0), 0.1)
@@ -289,14 +289,14 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.window.RemoveRenderer(renderer)
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(200, 200)
-        result = adaptivevolume.compare(image, reference, eps + FLOAT_AND_TABLE_FLOOR, covered)
+        result = adaptivevolume.compare(image, reference, eps + FLOAT_FLOOR, covered)
         within = [1.0 - a for a in result["above"]]
         print("head, eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%; evaluations "
-              "per ray GPU %.1f, CPU %.1f" % ((eps, FLOAT_AND_TABLE_FLOOR)
+              "per ray GPU %.1f, CPU %.1f" % ((eps, FLOAT_FLOOR)
                                               + tuple(100 * w for w in within)
                                               + (evaluations[covered].mean(),
                                                  cpu_evaluations[covered].mean())))
-        self.assertGreaterEqual(min(within), 0.99)
+        self.assertGreaterEqual(min(within), 0.999)
         self.assertEqual(truncated, 0)
         self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
                             - 1.0), 0.1)

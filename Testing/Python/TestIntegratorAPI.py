@@ -65,7 +65,7 @@ class TestIntegratorAPI(unittest.TestCase):
         self.assertEqual(it.GetErrorControlAsString(), "Paper")
         it.SetErrorControlToBudget()
         self.assertEqual(it.GetErrorControlAsString(), "Budget")
-        defaults = dict(Tolerance=0.005, InitialStep=0.5, MinStep=0.1, MaxStep=2.0,
+        defaults = dict(Tolerance=0.005, InitialStep=0.5, MinStep=0.1, MaxStep=3.0,
                         RiemannStep=0.5, ReferenceTolerance=1e-7)
         for name, value in defaults.items():
             self.assertAlmostEqual(getattr(it, "Get" + name)(), value)
@@ -162,7 +162,7 @@ class TestIntegratorAPI(unittest.TestCase):
         it.SetVolumeProperty(constant_property(0.1, (1, 1, 1)))
         it.SetMinStep(5.0)
         self.assertEqual(it.IntegrateRay((-1, 7, 5), (1, 0, 0), rgba), -1)
-        self.assertIn("MinStep (5) exceeds MaxStep (2)", errors.messages[-1])
+        self.assertIn("MinStep (5) exceeds MaxStep (3)", errors.messages[-1])
         it.SetMinStep(0.1)
         count = len(errors.messages)
         self.assertGreater(it.IntegrateRay((-1, 7, 5), (1, 0, 0), rgba), 0)

@@ -1,0 +1,513 @@
+// The budget error control: adaptive integration of the volume rendering integral that keeps
+// the error of every ray below its tolerance at the cost of what the scene holds.
+//
+// A step [a, a + h] is evaluated at its ends and its middle. Between two neighbouring samples
+// s is taken to run linearly, and the transfer functions are integrated over that scalar run
+// exactly (pre-integration: TransferFunction::SegmentMeans), so that a thin feature of the
+// transfer functions that s crosses between samples is neither missed nor refined. The step's
+// two segments against its one segment estimate the error (the rule is second order, as
+// trilinear data along a ray is at the scale of a cell). The ray has a budget: what the
+// estimates may spend grows with the length travelled and with the opacity gathered, and
+// since the estimates are signed, errors of opposite signs cancel as they do along a ray.
+// Where the field's slope bound lets s reach a sharp knot that no sample shows, the step is
+// charged what may hide there, or halved. Empty blocks are skipped; nearest reconstruction is
+// integrated cell by cell, exactly.
+//
+// The GPU mapper's GLSL is this algorithm, function by function and in the same order:
+// Rendering/Shaders/avrBudget.glsl. A fix here is owed there.
+#include "avrIntegrator.h"
+
+#include "avrConstants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace avr
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// What a segment of the ray absorbs and emits per unit transmittance at its start, from the
+// means of tau and C tau over its scalar run.
+struct Segment
+{
+  double Tau;          // mean tau
+  glm::dvec3 Emission; // mean C tau
+  double Depth;        // optical depth
+  double Absorbed;     // 1 - exp(-Depth)
+  glm::dvec3 Emitted;  // premultiplied colour
+};
+
+// The share of a colour gradient along a segment of optical depth x that attenuation within
+// it moves from the mean: exact for constant tau and linear C, -x^2 / 12 for thin segments,
+// -1/2 (the front colour) for opaque ones.
+double gradientWeight(double x, double absorbed)
+{
+  if (x < 1e-2)
+  {
+    return x * x * (-1.0 / 12 + x * (1.0 / 24 - x / 80));
+  }
+  return absorbed / x - (1.0 - absorbed) - 0.5 * absorbed;
+}
+
+// The segment from sample p to sample q, length apart, along which s runs linearly.
+Segment segment(const TransferFunction& transfer, const TransferFunction::Point& p,
+  const TransferFunction::Point& q, double length)
+{
+  Segment g{ 0.0, glm::dvec3(0.0), 0.0, 0.0, glm::dvec3(0.0) };
+  transfer.SegmentMeans(p, q, g.Tau, g.Emission);
+  g.Depth = g.Tau * length;
+  if (g.Tau > 0.0)
+  {
+    g.Absorbed = -std::expm1(-g.Depth);
+    // The tau-weighted mean colour, moved towards the front by attenuation.
+    g.Emitted = glm::clamp(g.Absorbed * (g.Emission / g.Tau) +
+        gradientWeight(g.Depth, g.Absorbed) * (q.Color - p.Color),
+      glm::dvec3(0.0), glm::dvec3(g.Absorbed));
+  }
+  return g;
+}
+
+// A step: its two segments combined, and their signed error (two segments against one, per
+// unit transmittance at its start).
+struct Step
+{
+  Segment Value;
+  double DepthError;
+  glm::dvec3 EmittedError;
+};
+
+Step evaluateStep(const TransferFunction& transfer, const TransferFunction::Point& a,
+  const TransferFunction::Point& m, const TransferFunction::Point& b, double h)
+{
+  const Segment first = segment(transfer, a, m, 0.5 * h);
+  const Segment second = segment(transfer, m, b, 0.5 * h);
+  Step step;
+  step.Value.Depth = first.Depth + second.Depth;
+  step.Value.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
+  step.Value.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
+  // The one segment over the whole step, for the estimate only. Where s runs one way its means
+  // are the halves' weighted by their runs, and the difference of depths is a product of
+  // differences: computed so, it keeps its digits in float as in double (the GLSL's decisions
+  // then follow the C++'s). Its absorption follows from the two segments' to first order in
+  // that difference.
+  const double run1 = m.Scalar - a.Scalar, run2 = b.Scalar - m.Scalar;
+  double tau, gap; // the whole step's mean tau, and its depth less the two segments'
+  glm::dvec3 emission;
+  if (std::abs(run1 + run2) > AVR_ONE_WAY * std::max(std::abs(run1), std::abs(run2)))
+  {
+    tau = (run1 * first.Tau + run2 * second.Tau) / (run1 + run2);
+    emission = (run1 * first.Emission + run2 * second.Emission) / (run1 + run2);
+    gap = 0.5 * h * (run1 - run2) * (first.Tau - second.Tau) / (run1 + run2);
+  }
+  else
+  {
+    transfer.SegmentMeans(a, b, tau, emission);
+    gap = tau * h - step.Value.Depth;
+  }
+  const double depth = step.Value.Depth + gap;
+  const double absorbed =
+    std::min(std::max(1.0 - (1.0 - step.Value.Absorbed) * (1.0 - gap), 0.0), 1.0);
+  // Premultiplied: no channel above the absorption (a mean of tau that cancelled to nearly
+  // nothing would otherwise divide the emission's round-off into a colour).
+  const glm::dvec3 emitted = tau > 0.0
+    ? glm::clamp(absorbed * (emission / tau) + gradientWeight(depth, absorbed) * (b.Color - a.Color),
+        glm::dvec3(0.0), glm::dvec3(absorbed))
+    : glm::dvec3(0.0);
+  step.DepthError = -gap / AVR_SEGMENT_RICHARDSON;
+  step.EmittedError = (step.Value.Emitted - emitted) / AVR_SEGMENT_RICHARDSON;
+  return step;
+}
+
+// What the ray has spent of its budget: the signed sums of its steps' estimates, which
+// cancel along a ray as its errors do, and a share of their magnitudes, since estimates are
+// not exact; what may hide from the samples is spent whole.
+struct Spending
+{
+  double Magnitudes = 0.0;
+  double Depth = 0.0;
+  glm::dvec3 Emitted{ 0.0 };
+  double Hidden = 0.0;
+
+  double Total() const
+  {
+    const glm::dvec3 e = glm::abs(this->Emitted);
+    return AVR_MAGNITUDE_SHARE * this->Magnitudes + this->Hidden + std::abs(this->Depth) +
+      std::max(e.x, std::max(e.y, e.z));
+  }
+
+  // The spending with a step of transmittance T at its start added.
+  Spending With(const Step& step, double T, double hidden) const
+  {
+    const glm::dvec3 e = glm::abs(step.EmittedError);
+    Spending s = *this;
+    s.Magnitudes += T * (std::abs(step.DepthError) + std::max(e.x, std::max(e.y, e.z)));
+    s.Depth += T * step.DepthError;
+    s.Emitted += T * step.EmittedError;
+    s.Hidden += T * hidden;
+    return s;
+  }
+};
+
+// What the ray may have spent at t, where its transmittance is T: the budget, earned in part
+// with the length travelled and in part with the opacity gathered.
+double earned(double budget, const Ray& ray, double t, double T)
+{
+  return budget *
+    (AVR_LENGTH_SHARE * (t - ray.T0) / ray.Length() + (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
+}
+
+// The blocks the index box [lo, hi] overlaps, as the GLSL reads them: at most two per axis (a
+// wider box bounds nothing), the union of their ranges, and whether one holds a sharp knot.
+struct StepBlocks
+{
+  BlockRange Range;
+  bool Sharp;
+};
+
+StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3& hi)
+{
+  const glm::ivec3 last = scene.Field->GetBlockCount() - 1;
+  glm::ivec3 b0 = glm::ivec3(glm::floor(lo / double(AVR_BLOCK_CELLS)));
+  glm::ivec3 b1 = glm::ivec3(glm::floor(hi / double(AVR_BLOCK_CELLS)));
+  if (glm::any(glm::greaterThan(b1 - b0, glm::ivec3(1))))
+  {
+    return StepBlocks{ BlockRange{ -Infinity, Infinity, Infinity }, true };
+  }
+  b0 = glm::clamp(b0, glm::ivec3(0), last);
+  b1 = glm::clamp(b1, glm::ivec3(0), last);
+  StepBlocks blocks{ BlockRange{ Infinity, -Infinity, 0.0 }, false };
+  for (int z = b0.z; z <= b1.z; ++z)
+  {
+    for (int y = b0.y; y <= b1.y; ++y)
+    {
+      for (int x = b0.x; x <= b1.x; ++x)
+      {
+        const BlockRange& b = scene.Field->GetBlock({ x, y, z });
+        blocks.Range.MinScalar = std::min(blocks.Range.MinScalar, b.MinScalar);
+        blocks.Range.MaxScalar = std::max(blocks.Range.MaxScalar, b.MaxScalar);
+        blocks.Range.MaxSlope = std::max(blocks.Range.MaxSlope, b.MaxSlope);
+        blocks.Sharp = blocks.Sharp || scene.Index->GetBlockKind({ x, y, z }) == AVR_BLOCK_SHARP;
+      }
+    }
+  }
+  return blocks;
+}
+
+// True if a sharp (onset) knot lies between the scalars lo and hi; the hints are the pieces
+// of samples they may lie in (TransferFunction::PieceOf).
+bool sharpKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHint)
+{
+  return lo < hi &&
+    scene.Index->SharpKnotsThrough(scene.Transfer->PieceOf(hi, hiHint)) !=
+    scene.Index->SharpKnotsThrough(scene.Transfer->PieceOf(lo, loHint));
+}
+
+bool onsetKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHint)
+{
+  return lo < hi &&
+    scene.Index->OnsetKnotsThrough(scene.Transfer->PieceOf(hi, hiHint)) !=
+    scene.Index->OnsetKnotsThrough(scene.Transfer->PieceOf(lo, loHint));
+}
+
+// What s may do between the neighbouring samples u and v, a distance d apart, beyond what
+// they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
+// marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
+// MaxSlope d between them, and where s may cross a sharp knot between them and turn back,
+// which the linear run between them does not see, the answer is infinity (the step is
+// halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
+// far as the step's samples vary (\p variation), and the tau it may reach there counts
+// whether it lies beyond the knot or past a knot the samples straddle.
+double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double variation,
+  const TransferFunction::Point& u, const TransferFunction::Point& v)
+{
+  if (u.Piece < 0 || v.Piece < 0)
+  {
+    // Undefined data at one sample (transparent there): where the defined cells end between
+    // them is unknown, and what the other sample's tau lights there too.
+    return std::max(u.Tau, v.Tau);
+  }
+  const TransferFunction::Point& low = u.Scalar < v.Scalar ? u : v;
+  const TransferFunction::Point& high = u.Scalar < v.Scalar ? v : u;
+  const BlockRange& block = blocks.Range;
+  const double reach = block.MaxSlope * d;
+  const double lo = std::max(block.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
+  const double hi = std::min(block.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
+  if (lo >= low.Scalar && hi <= high.Scalar)
+  {
+    return 0.0; // s cannot leave what the samples show
+  }
+  const double seen = std::max(u.Tau, v.Tau);
+  double hidden = 0.0;
+  auto beyond = [&](double from, double to, int hint) {
+    if (from < to)
+    {
+      hidden = std::max(hidden, scene.Transfer->MaxTau(from, to, hint, hint) - seen);
+    }
+  };
+  if (blocks.Sharp)
+  {
+    if (sharpKnotIn(scene, low.Scalar, high.Scalar, low.Piece, high.Piece))
+    {
+      return Infinity;
+    }
+    if (sharpKnotIn(scene, lo, low.Scalar, low.Piece, low.Piece))
+    {
+      beyond(lo, low.Scalar, low.Piece);
+    }
+    if (sharpKnotIn(scene, high.Scalar, hi, high.Piece, high.Piece))
+    {
+      beyond(high.Scalar, hi, high.Piece);
+    }
+  }
+  const double below = std::max(lo, low.Scalar - variation);
+  const double above = std::min(hi, high.Scalar + variation);
+  if (onsetKnotIn(scene, below, above, low.Piece, high.Piece))
+  {
+    beyond(below, low.Scalar, low.Piece);
+    beyond(high.Scalar, above, high.Piece);
+  }
+  return hidden;
+}
+
+// The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
+// reach unseen between each pair of neighbouring samples, over the pair's length.
+double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
+  const TransferFunction::Point& a, const TransferFunction::Point& m,
+  const TransferFunction::Point& b)
+{
+  // How far s strays beyond samples, estimated from how they differ: their first and second
+  // differences (measured: the second alone let 0.2% of the rays through anisotropic
+  // Marschner-Lobb miss faint peaks by up to 0.003 at epsilon = 1e-4).
+  const double variation = std::max(std::abs(a.Scalar - 2.0 * m.Scalar + b.Scalar),
+    std::max(std::abs(m.Scalar - a.Scalar), std::abs(b.Scalar - m.Scalar)));
+  const bool undefined = a.Piece < 0 || m.Piece < 0 || b.Piece < 0;
+  // The samples with the least and the largest scalar.
+  const TransferFunction::Point& low = a.Scalar < m.Scalar
+    ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
+  const TransferFunction::Point& high = a.Scalar > m.Scalar
+    ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
+  // The block range is read only where a block of the step holds a sharp knot.
+  StepBlocks blocks{ BlockRange{ -Infinity, Infinity, Infinity }, false };
+  if (scene.Index->HasSharpKnots())
+  {
+    const glm::dvec3 g0 = ray.IndexAt(t), g1 = ray.IndexAt(t + h);
+    blocks = stepBlocks(scene, glm::min(g0, g1), glm::max(g0, g1));
+  }
+  if (!undefined && !blocks.Sharp &&
+    !onsetKnotIn(scene, low.Scalar - variation, high.Scalar + variation, low.Piece, high.Piece))
+  {
+    return 0.0;
+  }
+  const double d = 0.5 * h;
+  return d *
+    std::max(hiddenTau(scene, blocks, d, variation, a, m), hiddenTau(scene, blocks, d, variation, m, b));
+}
+
+// Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
+// range, returns where the ray leaves that block; otherwise returns t.
+double emptyBlockExit(const Scene& scene, const Ray& ray, double t)
+{
+  const glm::dvec3 g = ray.IndexAt(t);
+  const glm::dvec3 d = ray.IndexDirection;
+  const double size = AVR_BLOCK_CELLS;
+  glm::ivec3 b;
+  for (int k = 0; k < 3; ++k)
+  {
+    // On a block face, the block ahead is the one the ray enters.
+    const double c = g[k] / size;
+    b[k] = d[k] < 0.0 ? static_cast<int>(std::ceil(c)) - 1 : static_cast<int>(std::floor(c));
+    b[k] = std::min(std::max(b[k], 0), scene.Field->GetBlockCount()[k] - 1);
+  }
+  if (scene.Index->GetBlockKind(b) != AVR_BLOCK_EMPTY)
+  {
+    return t;
+  }
+  double exit = Infinity;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (d[k] != 0.0)
+    {
+      const double face = (d[k] > 0.0 ? b[k] + 1 : b[k]) * size;
+      exit = std::min(exit, t + (face - g[k]) / d[k]);
+    }
+  }
+  return std::max(exit, t);
+}
+
+// Where the ray, at t, next crosses the boundary between two points' cells of nearest
+// reconstruction (the planes halfway between points), or leaves the volume.
+double nextCellBoundary(const Volume& field, const Ray& ray, double t)
+{
+  const glm::dvec3 g = ray.IndexAt(t);
+  double next = ray.T1;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double d = ray.IndexDirection[k];
+    if (d == 0.0 || field.GetDimensions()[k] == 1)
+    {
+      continue;
+    }
+    const double plane = d > 0.0 ? std::floor(g[k] + 0.5) + 0.5 : std::ceil(g[k] - 0.5) - 0.5;
+    next = std::min(next, t + (plane - g[k]) / d);
+  }
+  return next;
+}
+
+// Nearest reconstruction: s is constant on each cell a ray crosses, and so is the integrand:
+// each piece is integrated exactly, in one evaluation.
+RayResult integrateCells(const Scene& scene, const Ray& ray, const Settings& settings)
+{
+  RayResult result;
+  const double stopT = settings.Tolerance * AVR_TERMINATION_FRACTION;
+  const double roundOff = StepRoundOff * ray.Length();
+  double t = ray.T0, T = 1.0;
+  glm::dvec3 color(0.0);
+  while (ray.T1 - t > roundOff && T >= stopT)
+  {
+    if (result.Steps >= settings.MaxStepsPerRay)
+    {
+      result.Truncated = true;
+      break;
+    }
+    ++result.Steps;
+    const double skipTo = emptyBlockExit(scene, ray, t);
+    if (skipTo > t)
+    {
+      t = std::min(skipTo, ray.T1);
+      continue;
+    }
+    // A boundary within round-off ahead is the one t stands on.
+    const double end = std::max(nextCellBoundary(*scene.Field, ray, t), t + roundOff);
+    const double length = std::min(end, ray.T1) - t;
+    const Sample s = scene.Evaluate(ray, t + 0.5 * length);
+    ++result.Evaluations;
+    const double absorbed = -std::expm1(-s.Tau * length);
+    color += T * absorbed * s.Color;
+    T *= 1.0 - absorbed;
+    t += length;
+  }
+  if (ray.T1 - t > roundOff)
+  {
+    result.ErrorEstimate = T; // the light left behind by early termination
+  }
+  result.Rgba = glm::dvec4(color, 1.0 - T);
+  return result;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& settings)
+{
+  if (scene.Field->GetNearest())
+  {
+    return integrateCells(scene, ray, settings);
+  }
+  RayResult result;
+  const TransferFunction& transfer = *scene.Transfer;
+  const double L = ray.Length();
+  const double stopT = settings.Tolerance * AVR_TERMINATION_FRACTION;
+  const double roundOff = StepRoundOff * L;
+  const double budget =
+    AVR_BUDGET_SAFETY * settings.Tolerance * (1.0 - AVR_TERMINATION_FRACTION);
+  // A step at the floor passes; the margin is the one the ray's end snaps with. The floor
+  // follows the tolerance as the rule's error does, the square of the step.
+  const double floor = settings.MinStep / AVR_BELOW_MIN_STEP *
+      std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE)) + roundOff;
+  auto sample = [&](double x) {
+    ++result.Evaluations;
+    return transfer.At(scene.Field->Sample(ray.IndexAt(x)));
+  };
+
+  // Samples at most AVR_SAMPLE_CELLS cells apart along the axis the ray crosses fastest: the
+  // reconstruction's features are a cell wide, and what falls between samples farther apart
+  // no estimate sees.
+  const glm::dvec3 cells = glm::abs(ray.IndexDirection);
+  const double maxStep = std::min(settings.MaxStep,
+    2.0 * AVR_SAMPLE_CELLS / std::max(cells.x, std::max(cells.y, cells.z)));
+  double t = ray.T0, T = 1.0;
+  glm::dvec3 color(0.0);
+  double h = std::min(std::min(settings.InitialStep, maxStep), L);
+  Spending spent;
+  double overrun = 0.0; // what steps at the floor cost beyond the budget
+  TransferFunction::Point a, m, b;
+  bool haveA = false, haveB = false;
+  bool clear = true; // the last step absorbed nothing: the block ahead may be empty
+  while (ray.T1 - t > roundOff && T >= stopT)
+  {
+    if (result.Steps >= settings.MaxStepsPerRay)
+    {
+      result.Truncated = true;
+      break;
+    }
+    ++result.Steps;
+    const double skipTo = clear ? emptyBlockExit(scene, ray, t) : t;
+    if (skipTo > t)
+    {
+      t = std::min(skipTo, ray.T1);
+      haveA = haveB = false;
+      continue;
+    }
+    const double hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
+    if (!haveA)
+    {
+      a = sample(t);
+      haveA = true;
+    }
+    if (!haveB)
+    {
+      b = sample(t + hs);
+    }
+    m = sample(t + 0.5 * hs);
+    const Step step = evaluateStep(transfer, a, m, b, hs);
+    const double hidden = hiddenLight(scene, ray, t, hs, a, m, b);
+    const double endT = T * (1.0 - step.Value.Absorbed);
+    const double allowed = earned(budget, ray, t + hs, endT);
+    if (hs > floor && (std::isinf(hidden) || spent.With(step, T, hidden).Total() > allowed))
+    {
+      ++result.Rejections;
+      // Halved: the middle sample is the new end.
+      const double clampAt = hs > settings.MinStep + roundOff ? settings.MinStep : floor - roundOff;
+      h = std::max(0.5 * hs, clampAt);
+      b = m;
+      haveB = h == 0.5 * hs;
+      continue;
+    }
+    const double unspent = allowed - spent.Total();
+    const double before = spent.Total();
+    const Spending after = spent.With(step, T, std::isinf(hidden) ? 0.0 : hidden);
+    // A step at the floor passes whatever it costs: beyond the budget its cost is reported,
+    // not charged, lest one hard spot starve the rest of the ray.
+    if (after.Total() <= allowed)
+    {
+      spent = after;
+    }
+    else
+    {
+      overrun += after.Total() - before;
+    }
+    color += T * step.Value.Emitted;
+    T = endT;
+    t += hs;
+    a = b;
+    haveB = false;
+    clear = a.Tau == 0.0 && m.Tau == 0.0 && step.Value.Depth == 0.0;
+    // Doubling a second-order step multiplies its error by about eight: tried where what was
+    // unspent before this step is AVR_GROWTH_MARGIN times what it spent.
+    if (AVR_GROWTH_MARGIN * (spent.Total() - before) <= unspent)
+    {
+      h = std::min(2.0 * hs, maxStep);
+    }
+  }
+  result.ErrorEstimate = spent.Total() + overrun;
+  if (ray.T1 - t > roundOff)
+  {
+    result.ErrorEstimate += T; // the light left behind by early termination
+  }
+  result.Rgba = glm::dvec4(color, 1.0 - T);
+  return result;
+}
+
+} // namespace avr

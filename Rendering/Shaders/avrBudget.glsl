@@ -1,0 +1,440 @@
+// The budget error control on the GPU: the GLSL side of Rendering/Core/avrBudget.cxx, with
+// the same functions in the same order. A fix in one is owed to the other. Float-only
+// differences: the round-off constant, 1e30 where the C++ has infinity, and a series for
+// 1 - exp(-x) where the C++ calls expm1.
+//
+// Coupled and Decoupled share this integrator: each sample gives tau and C at once, so that
+// the outer integral's steps are the inner integral's.
+
+const float AVR_INFINITY = 1e30;
+
+// What a segment of the ray absorbs and emits per unit transmittance at its start, from the
+// means of tau and C tau over its scalar run.
+struct avrSegment
+{
+  float Tau;      // mean tau
+  vec3 Emission;  // mean C tau
+  float Depth;    // optical depth
+  float Absorbed; // 1 - exp(-Depth)
+  vec3 Emitted;   // premultiplied colour
+};
+
+// The share of a colour gradient along a segment of optical depth x that attenuation within
+// it moves from the mean: exact for constant tau and linear C, -x^2 / 12 for thin segments,
+// -1/2 (the front colour) for opaque ones.
+float avrGradientWeight(float x, float absorbed)
+{
+  if (x < 1e-2)
+  {
+    return x * x * (-1.0 / 12.0 + x * (1.0 / 24.0 - x / 80.0));
+  }
+  return absorbed / x - (1.0 - absorbed) - 0.5 * absorbed;
+}
+
+// 1 - exp(-x), exact for small x as expm1 is.
+float avrAbsorbed(float x)
+{
+  return x < 1e-3 ? x * (1.0 - x * (0.5 - x / 6.0)) : 1.0 - exp(-x);
+}
+
+// The segment from sample p to sample q, length apart, along which s runs linearly.
+avrSegment avrSegmentOf(avrPoint p, avrPoint q, float len)
+{
+  avrSegment g = avrSegment(0.0, vec3(0.0), 0.0, 0.0, vec3(0.0));
+  avrSegmentMeans(p, q, g.Tau, g.Emission);
+  g.Depth = g.Tau * len;
+  if (g.Tau > 0.0)
+  {
+    g.Absorbed = avrAbsorbed(g.Depth);
+    // The tau-weighted mean colour, moved towards the front by attenuation.
+    g.Emitted = clamp(g.Absorbed * (g.Emission / g.Tau) +
+        avrGradientWeight(g.Depth, g.Absorbed) * (q.Color - p.Color),
+      vec3(0.0), vec3(g.Absorbed));
+  }
+  return g;
+}
+
+// A step: its two segments combined, and their signed error (two segments against one, per
+// unit transmittance at its start).
+struct avrStep
+{
+  avrSegment Value;
+  float DepthError;
+  vec3 EmittedError;
+};
+
+avrStep avrEvaluateStep(avrPoint a, avrPoint m, avrPoint b, float h)
+{
+  avrSegment first = avrSegmentOf(a, m, 0.5 * h);
+  avrSegment second = avrSegmentOf(m, b, 0.5 * h);
+  avrStep step;
+  step.Value.Depth = first.Depth + second.Depth;
+  step.Value.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
+  step.Value.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
+  // The one segment over the whole step, for the estimate only. Where s runs one way its means
+  // are the halves' weighted by their runs, and the difference of depths is a product of
+  // differences: computed so, it keeps its digits in float as in double (the GLSL's decisions
+  // then follow the C++'s). Its absorption follows from the two segments' to first order in
+  // that difference.
+  float run1 = m.Scalar - a.Scalar;
+  float run2 = b.Scalar - m.Scalar;
+  float tau;
+  float gap; // the whole step's mean tau, and its depth less the two segments'
+  vec3 emission;
+  if (abs(run1 + run2) > AVR_ONE_WAY * max(abs(run1), abs(run2)))
+  {
+    tau = (run1 * first.Tau + run2 * second.Tau) / (run1 + run2);
+    emission = (run1 * first.Emission + run2 * second.Emission) / (run1 + run2);
+    gap = 0.5 * h * (run1 - run2) * (first.Tau - second.Tau) / (run1 + run2);
+  }
+  else
+  {
+    avrSegmentMeans(a, b, tau, emission);
+    gap = tau * h - step.Value.Depth;
+  }
+  float depth = step.Value.Depth + gap;
+  float absorbed = clamp(1.0 - (1.0 - step.Value.Absorbed) * (1.0 - gap), 0.0, 1.0);
+  // Premultiplied: no channel above the absorption (a mean of tau that cancelled to nearly
+  // nothing would otherwise divide the emission's round-off into a colour).
+  vec3 emitted = tau > 0.0
+    ? clamp(absorbed * (emission / tau) + avrGradientWeight(depth, absorbed) * (b.Color - a.Color),
+        vec3(0.0), vec3(absorbed))
+    : vec3(0.0);
+  step.DepthError = -gap / AVR_SEGMENT_RICHARDSON;
+  step.EmittedError = (step.Value.Emitted - emitted) / AVR_SEGMENT_RICHARDSON;
+  return step;
+}
+
+// What the ray has spent of its budget: the signed sums of its steps' estimates, which
+// cancel along a ray as its errors do, and a share of their magnitudes, since estimates are
+// not exact; what may hide from the samples is spent whole.
+struct avrSpending
+{
+  float Magnitudes;
+  float Depth;
+  vec3 Emitted;
+  float Hidden;
+};
+
+float avrTotal(avrSpending s)
+{
+  vec3 e = abs(s.Emitted);
+  return AVR_MAGNITUDE_SHARE * s.Magnitudes + s.Hidden + abs(s.Depth) + max(e.x, max(e.y, e.z));
+}
+
+// The spending with a step of transmittance T at its start added.
+avrSpending avrWith(avrSpending s, avrStep step, float T, float hidden)
+{
+  vec3 e = abs(step.EmittedError);
+  s.Magnitudes += T * (abs(step.DepthError) + max(e.x, max(e.y, e.z)));
+  s.Depth += T * step.DepthError;
+  s.Emitted += T * step.EmittedError;
+  s.Hidden += T * hidden;
+  return s;
+}
+
+// What the ray may have spent at t, where its transmittance is T: the budget, earned in part
+// with the length travelled and in part with the opacity gathered.
+float avrEarned(float budget, avrRay ray, float t, float T)
+{
+  return budget * (AVR_LENGTH_SHARE * (t - ray.T0) / (ray.T1 - ray.T0) +
+    (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
+}
+
+// True if a sharp (onset) knot lies between the scalars lo and hi; the hints are the pieces
+// of samples they may lie in (avrPieceOf).
+bool avrSharpKnotIn(float lo, float hi, int loHint, int hiHint)
+{
+  return lo < hi &&
+    avrPieceTexel(avrPieceOf(hi, hiHint), 4).x != avrPieceTexel(avrPieceOf(lo, loHint), 4).x;
+}
+
+bool avrOnsetKnotIn(float lo, float hi, int loHint, int hiHint)
+{
+  return lo < hi &&
+    avrPieceTexel(avrPieceOf(hi, hiHint), 4).y != avrPieceTexel(avrPieceOf(lo, loHint), 4).y;
+}
+
+// What s may do between the neighbouring samples u and v, a distance d apart, beyond what
+// they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
+// marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
+// MaxSlope d between them, and where s may cross a sharp knot between them and turn back,
+// which the linear run between them does not see, the answer is infinity (the step is
+// halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
+// far as the step's samples vary (variation), and the tau it may reach there counts
+// whether it lies beyond the knot or past a knot the samples straddle.
+float avrBeyond(float hidden, float from, float to, int hint, float seen)
+{
+  return from < to ? max(hidden, avrMaxTau(from, to, hint, hint) - seen) : hidden;
+}
+
+float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, avrPoint v)
+{
+  if (u.Piece < 0 || v.Piece < 0)
+  {
+    // Undefined data at one sample (transparent there): where the defined cells end between
+    // them is unknown, and what the other sample's tau lights there too.
+    return max(u.Tau, v.Tau);
+  }
+  avrPoint low = u.Scalar < v.Scalar ? u : v;
+  avrPoint high = u.Scalar < v.Scalar ? v : u;
+  float reach = blocks.MaxSlope * d;
+  float lo = max(blocks.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
+  float hi = min(blocks.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
+  if (lo >= low.Scalar && hi <= high.Scalar)
+  {
+    return 0.0; // s cannot leave what the samples show
+  }
+  float seen = max(u.Tau, v.Tau);
+  float hidden = 0.0;
+  if (blocks.Kind >= float(AVR_BLOCK_SHARP))
+  {
+    if (avrSharpKnotIn(low.Scalar, high.Scalar, low.Piece, high.Piece))
+    {
+      return AVR_INFINITY;
+    }
+    if (avrSharpKnotIn(lo, low.Scalar, low.Piece, low.Piece))
+    {
+      hidden = avrBeyond(hidden, lo, low.Scalar, low.Piece, seen);
+    }
+    if (avrSharpKnotIn(high.Scalar, hi, high.Piece, high.Piece))
+    {
+      hidden = avrBeyond(hidden, high.Scalar, hi, high.Piece, seen);
+    }
+  }
+  float below = max(lo, low.Scalar - variation);
+  float above = min(hi, high.Scalar + variation);
+  if (avrOnsetKnotIn(below, above, low.Piece, high.Piece))
+  {
+    hidden = avrBeyond(hidden, below, low.Scalar, low.Piece, seen);
+    hidden = avrBeyond(hidden, high.Scalar, above, high.Piece, seen);
+  }
+  return hidden;
+}
+
+// The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
+// reach unseen between each pair of neighbouring samples, over the pair's length.
+float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPoint b)
+{
+  // How far s strays beyond samples, estimated from how they differ: their first and second
+  // differences.
+  float variation = max(abs(a.Scalar - 2.0 * m.Scalar + b.Scalar),
+    max(abs(m.Scalar - a.Scalar), abs(b.Scalar - m.Scalar)));
+  bool undefined = a.Piece < 0 || m.Piece < 0 || b.Piece < 0;
+  // The samples with the least and the largest scalar.
+  avrPoint low = a.Scalar < m.Scalar ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
+  avrPoint high = a.Scalar > m.Scalar ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
+  // The block range is read only where a block of the step holds a sharp knot.
+  avrBlockRange blocks =
+    avrBlockRange(-AVR_INFINITY, AVR_INFINITY, AVR_INFINITY, float(AVR_BLOCK_PLAIN));
+  if (avr_sharpKnotCount > 0)
+  {
+    vec3 g0 = avrIndexAt(ray, t);
+    vec3 g1 = avrIndexAt(ray, t + h);
+    blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
+  }
+  if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) &&
+    !avrOnsetKnotIn(low.Scalar - variation, high.Scalar + variation, low.Piece, high.Piece))
+  {
+    return 0.0;
+  }
+  float d = 0.5 * h;
+  float hidden = max(avrHiddenTau(blocks, d, variation, a, m), avrHiddenTau(blocks, d, variation, m, b));
+  return hidden >= AVR_INFINITY ? AVR_INFINITY : d * hidden;
+}
+
+// Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
+// range, returns where the ray leaves that block; otherwise returns t.
+float avrEmptyBlockExit(avrRay ray, float t)
+{
+  vec3 g = avrIndexAt(ray, t);
+  vec3 d = ray.IndexDirection;
+  ivec3 b = avrBlockAt(g, d);
+  if (texelFetch(avr_blocks, b, 0).w != float(AVR_BLOCK_EMPTY))
+  {
+    return t;
+  }
+  // Where the ray leaves the block through each pair of faces (axes it runs along: never).
+  vec3 face = (vec3(b) + step(0.0, d)) * float(AVR_BLOCK_CELLS);
+  vec3 exits = mix((face - g) / d, vec3(AVR_INFINITY), equal(d, vec3(0.0)));
+  return max(t + min(exits.x, min(exits.y, exits.z)), t);
+}
+
+// Where the ray, at t, next crosses the boundary between two points' cells of nearest
+// reconstruction (the planes halfway between points), or leaves the volume.
+float avrNextCellBoundary(avrRay ray, float t)
+{
+  vec3 g = avrIndexAt(ray, t);
+  vec3 d = ray.IndexDirection;
+  vec3 plane = mix(ceil(g - 0.5) - 0.5, floor(g + 0.5) + 0.5, greaterThan(d, vec3(0.0)));
+  bvec3 crosses = bvec3(d.x != 0.0 && avr_dimensions.x > 1.5, d.y != 0.0 && avr_dimensions.y > 1.5,
+    d.z != 0.0 && avr_dimensions.z > 1.5);
+  vec3 next = mix(vec3(ray.T1), t + (plane - g) / d, crosses);
+  return min(ray.T1, min(next.x, min(next.y, next.z)));
+}
+
+// Nearest reconstruction: s is constant on each cell a ray crosses, and so is the integrand:
+// each piece is integrated exactly, in one evaluation.
+avrRayResult avrIntegrateCells(avrRay ray)
+{
+  avrRayResult result = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
+  float stopT = avr_tolerance * AVR_TERMINATION_FRACTION;
+  float roundOff = AVR_STEP_ROUND_OFF * (ray.T1 - ray.T0);
+  float t = ray.T0;
+  float T = 1.0;
+  vec3 color = vec3(0.0);
+  while (ray.T1 - t > roundOff && T >= stopT)
+  {
+    if (result.Steps >= avr_maxStepsPerRay)
+    {
+      result.Truncated = true;
+      break;
+    }
+    ++result.Steps;
+    float skipTo = avrEmptyBlockExit(ray, t);
+    if (skipTo > t)
+    {
+      t = min(skipTo, ray.T1);
+      continue;
+    }
+    // A boundary within round-off ahead is the one t stands on.
+    float end = max(avrNextCellBoundary(ray, t), t + roundOff);
+    float len = min(end, ray.T1) - t;
+    avrSample s = avrEvaluate(ray, t + 0.5 * len);
+    ++result.Evaluations;
+    float absorbed = avrAbsorbed(s.Tau * len);
+    color += T * absorbed * s.Color;
+    T *= 1.0 - absorbed;
+    t += len;
+  }
+  if (ray.T1 - t > roundOff)
+  {
+    result.ErrorEstimate = T; // the light left behind by early termination
+    // Unlike on the CPU, a driver may end loops too (llvmpipe: after 65535 iterations of
+    // all of a shader's loops together): report it as a truncated ray.
+    result.Truncated = result.Truncated || T >= stopT;
+  }
+  result.Rgba = vec4(color, 1.0 - T);
+  return result;
+}
+
+avrRayResult avrIntegrateBudget(avrRay ray)
+{
+#if AVR_NEAREST
+  return avrIntegrateCells(ray);
+#else
+  avrRayResult result = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
+  float L = ray.T1 - ray.T0;
+  float stopT = avr_tolerance * AVR_TERMINATION_FRACTION;
+  float roundOff = AVR_STEP_ROUND_OFF * L;
+  float budget = AVR_BUDGET_SAFETY * avr_tolerance * (1.0 - AVR_TERMINATION_FRACTION);
+  // A step at the floor passes; the margin is the one the ray's end snaps with. The floor
+  // follows the tolerance as the rule's error does, the square of the step.
+  float floorStep = avr_minStep / AVR_BELOW_MIN_STEP *
+      min(1.0, sqrt(avr_tolerance / AVR_FLOOR_TOLERANCE)) + roundOff;
+
+  // Samples at most AVR_SAMPLE_CELLS cells apart along the axis the ray crosses fastest: the
+  // reconstruction's features are a cell wide, and what falls between samples farther apart
+  // no estimate sees.
+  vec3 cells = abs(ray.IndexDirection);
+  float maxStep = min(avr_maxStep, 2.0 * AVR_SAMPLE_CELLS / max(cells.x, max(cells.y, cells.z)));
+  float t = ray.T0;
+  float T = 1.0;
+  vec3 color = vec3(0.0);
+  float h = min(min(avr_initialStep, maxStep), L);
+  avrSpending spent = avrSpending(0.0, 0.0, vec3(0.0), 0.0);
+  float overrun = 0.0; // what steps at the floor cost beyond the budget
+  avrPoint a;
+  avrPoint m;
+  avrPoint b;
+  bool haveA = false;
+  bool haveB = false;
+  bool clear = true; // the last step absorbed nothing: the block ahead may be empty
+  while (ray.T1 - t > roundOff && T >= stopT)
+  {
+    if (result.Steps >= avr_maxStepsPerRay)
+    {
+      result.Truncated = true;
+      break;
+    }
+    ++result.Steps;
+    float skipTo = clear ? avrEmptyBlockExit(ray, t) : t;
+    if (skipTo > t)
+    {
+      t = min(skipTo, ray.T1);
+      haveA = false;
+      haveB = false;
+      continue;
+    }
+    float hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
+    if (!haveA)
+    {
+      a = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t)));
+      ++result.Evaluations;
+      haveA = true;
+    }
+    if (!haveB)
+    {
+      b = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t + hs)));
+      ++result.Evaluations;
+    }
+    m = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t + 0.5 * hs)));
+    ++result.Evaluations;
+    avrStep step = avrEvaluateStep(a, m, b, hs);
+    float hidden = avrHiddenLight(ray, t, hs, a, m, b);
+    float endT = T * (1.0 - step.Value.Absorbed);
+    float allowed = avrEarned(budget, ray, t + hs, endT);
+    if (hs > floorStep &&
+      (hidden >= AVR_INFINITY || avrTotal(avrWith(spent, step, T, hidden)) > allowed))
+    {
+      ++result.Rejections;
+      // Halved: the middle sample is the new end.
+      float clampAt = hs > avr_minStep + roundOff ? avr_minStep : floorStep - roundOff;
+      h = max(0.5 * hs, clampAt);
+      b = m;
+      haveB = h == 0.5 * hs;
+      continue;
+    }
+    float unspent = allowed - avrTotal(spent);
+    float before = avrTotal(spent);
+    avrSpending after = avrWith(spent, step, T, hidden >= AVR_INFINITY ? 0.0 : hidden);
+    // A step at the floor passes whatever it costs: beyond the budget its cost is reported,
+    // not charged, lest one hard spot starve the rest of the ray.
+    if (avrTotal(after) <= allowed)
+    {
+      spent = after;
+    }
+    else
+    {
+      overrun += avrTotal(after) - before;
+    }
+    color += T * step.Value.Emitted;
+    T = endT;
+    t += hs;
+    a = b;
+    haveB = false;
+    clear = a.Tau == 0.0 && m.Tau == 0.0 && step.Value.Depth == 0.0;
+    // Doubling a second-order step multiplies its error by about eight: tried where what was
+    // unspent before this step is AVR_GROWTH_MARGIN times what it spent.
+    if (AVR_GROWTH_MARGIN * (avrTotal(spent) - before) <= unspent)
+    {
+      h = min(2.0 * hs, maxStep);
+    }
+  }
+  result.ErrorEstimate = avrTotal(spent) + overrun;
+  if (ray.T1 - t > roundOff)
+  {
+    result.ErrorEstimate += T; // the light left behind by early termination
+    // Unlike on the CPU, a driver may end loops too (llvmpipe: after 65535 iterations of
+    // all of a shader's loops together): report it as a truncated ray.
+    result.Truncated = result.Truncated || T >= stopT;
+  }
+  result.Rgba = vec4(color, 1.0 - T);
+  return result;
+#endif
+}
+
+avrRayResult avrIntegrateRay(avrRay ray)
+{
+  return avrIntegrateBudget(ray);
+}
