@@ -7,13 +7,15 @@ import os
 import sys
 import unittest
 
-import vtk
+from vtkmodules.vtkIOImage import vtkPNGReader
 
 import avr_benchmark
 import avr_benchmark_report as report
 
 OUT = os.path.join(sys.argv[1], "benchmark-quick")
 OURS = {"CPU": avr_benchmark.CPU_PATH, "GL": avr_benchmark.GL_PATH}
+# The default adaptive method's row at epsilon = 0.005.
+BUDGET = avr_benchmark.Config("Coupled", tolerance=0.005, control="budget", tuning="default").label
 
 
 class TestBenchmarkQuick(unittest.TestCase):
@@ -34,19 +36,21 @@ class TestBenchmarkQuick(unittest.TestCase):
 
     def test_outputs_exist(self):
         names = ["results.csv", "results.json", "report.md", "convergence.csv", "cost.csv",
-                 "pareto.png", "convergence.png"] + ["heatmaps-%s.png" % s for s in self.scenes]
+                 "sharpness.csv", "pareto.png", "convergence.png", "sharpness.png"] + [
+                     "heatmaps-%s.png" % s for s in self.scenes]
         for name in names:
             path = os.path.join(OUT, name)
             self.assertTrue(os.path.getsize(path) > 0, path)
             if name.endswith(".png"):
-                reader = vtk.vtkPNGReader()
+                reader = vtkPNGReader()
                 reader.SetFileName(path)
                 reader.Update()
                 width, height, _ = reader.GetOutput().GetDimensions()
                 self.assertGreater(min(width, height), 100, name)
 
     def test_every_run_is_there_once(self):
-        bench_runs = 1 + 2 * (2 + 4) + 2 * 2  # reference; 2 steps + 4 adaptive, two paths; peers
+        # The reference; 3 steps and 4 adaptive (2 methods, budget and paper), two paths; peers.
+        bench_runs = 1 + 2 * (3 + 4) + 2 * 3
         self.assertEqual(len(self.rows), len(self.scenes) * bench_runs)
         with open(os.path.join(OUT, "results.json")) as f:
             saved = json.load(f)
@@ -71,7 +75,7 @@ class TestBenchmarkQuick(unittest.TestCase):
                 base = self.find(scene, path, OURS[path], "Riemann h=0.1")
                 self.assertAlmostEqual(float(base["ratio_to_riemann_0.1"]), 1.0)
             # Both paths integrate the same samples: equal Riemann cost, adaptive cost close.
-            for label in ("Riemann h=0.5", "Coupled eps=0.005 budget (0.5, 0.1, 2)"):
+            for label in ("Riemann h=0.5", BUDGET):
                 cpu = float(self.find(scene, "CPU", OURS["CPU"], label)
                             ["evaluations_per_ray"])
                 gl = float(self.find(scene, "GL", OURS["GL"], label)
@@ -81,14 +85,13 @@ class TestBenchmarkQuick(unittest.TestCase):
             text = f.read()
         for scene in self.scenes:
             self.assertIn("## %s:" % scene, text)
-        rows = [line for line in text.splitlines()
-                if line.startswith("| Coupled eps=0.005 budget (0.5, 0.1, 2) |")]
+        rows = [line for line in text.splitlines() if line.startswith("| %s |" % BUDGET)]
         self.assertEqual(len(rows), 2 * len(self.scenes))  # a CPU and a GL table per scene
 
     def test_what_the_methods_do(self):
         # The spike: the budget control keeps epsilon on the CPU, the paper's does not.
         spike = self.scenes[1]
-        budget = self.find(spike, "CPU", OURS["CPU"], "Coupled eps=0.005 budget (0.5, 0.1, 2)")
+        budget = self.find(spike, "CPU", OURS["CPU"], BUDGET)
         paper = self.find(spike, "CPU", OURS["CPU"], "Coupled eps=0.005 paper (0.5, 0.1, 2)")
         worst = lambda r: max(float(r["pct_above_0.005_%s" % c]) for c in "RGBA")
         self.assertEqual(worst(budget), 0.0)

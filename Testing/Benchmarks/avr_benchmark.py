@@ -6,25 +6,30 @@ For each scene (dataset, transfer-function preset, view, image size) it renders 
 vtkAdaptiveVolumeIntegrator, or its Python extension on PyPI's VTK) and the GL path
 (vtkAdaptiveVolumeMapper, read back as float):
 
-- Riemann h in RIEMANN_STEPS;
-- Coupled and Decoupled, epsilon in TOLERANCES, under both step tunings of TUNINGS and both error
-  controls (paper: the method as published; budget: ours);
+- Riemann h in RIEMANN_STEPS, from 4 voxels down to 0.025: the "oracle" step of an epsilon is
+  the coarsest of them that keeps it, which a user could find only by trying them all;
+- Coupled and Decoupled, epsilon in TOLERANCES: under the budget control (ours, the default) at
+  the default steps, and under the paper control (the method as published) at both of the
+  paper's step tunings;
 
 and the peers at the same h: vtkOpenGLGPUVolumeRayCastMapper (GL) and
 vtkFixedPointVolumeRayCastMapper (CPU). Every image is compared with the reference: per channel
 the percentage of covered rays whose error exceeds each epsilon, max and mean error, and the
 integrand evaluations per ray where the method reports them. Times are medians of several
 renders after a warm-up, and ratios to Riemann h = 0.1 on the same path, measured in the same
-run. Then a convergence study (error against evaluations per ray) and the growth of the cost
-with the volume size, the image size and epsilon. avr_benchmark_report.py writes the results.
+run. Then a convergence study (error against evaluations per ray), the growth of the cost
+with the volume size, the image size and epsilon, and the cost against the sharpness of the
+transfer function (a spike swept from half the scalar range down to 0.2% of it, on a head and
+on Marschner-Lobb). avr_benchmark_report.py writes the results.
 
     run-benchmark.sh [--quick] [--out DIR] [--readme README.md] [--scenes ...] [--paths ...]
 
 It uses only the adaptivevolume package's API common to both of its variants, so it runs on
 Debian's VTK with the compiled module and on PyPI's VTK with the Python class (OSMesa, or EGL
-on a GPU machine: run-benchmark-pypi.sh).
+on a GPU machine).
 """
 import argparse
+import itertools
 import os
 import platform
 import statistics
@@ -34,19 +39,29 @@ from dataclasses import dataclass, field
 from typing import Callable, Dict, Optional, Tuple
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import numpy_to_vtk
+# Modules by name, not the vtk facade: the GPU run brings a VTK trimmed to these.
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkCommonCore import vtkVersion
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkNIFTIImageReader
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume, vtkVolumeProperty
+from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL overrides of the render window)
 
 import adaptivevolume
 from adaptivevolume import ImageIntegrator, capture_float, vtkAdaptiveVolumeMapper
 
 import avr_benchmark_report as report
 
-# The paper's parameters (slides: "Results").
-RIEMANN_STEPS = (0.5, 0.4, 0.3, 0.2, 0.1)
+# The fixed steps, voxels: the paper's (0.5 to 0.1) and the coarser and finer steps around them
+# that the oracle step of an epsilon may be.
+RIEMANN_STEPS = (4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.025)
 TOLERANCES = (0.01, 0.005, 0.001)
-# (h0, h_min, h_max) in voxels: the paper's CPU setting and its GPU tuning.
+# (h0, h_min, h_max) in voxels: the paper's CPU setting and its GPU tuning, under the paper
+# control; the budget control runs at the classes' defaults ("default", set below).
 TUNINGS = {"cpu": (0.5, 0.1, 2.0), "gpu": (0.5, 0.4, 4.0)}
+PAPER_TUNINGS = tuple(TUNINGS)
 BASELINE_STEP = 0.1  # every time is also a ratio to Riemann at this step on the same path
 # The paper's tables judge every row at one epsilon; fixed-step rows here are judged at this one.
 TABLE_TOLERANCE = 0.005
@@ -56,8 +71,16 @@ KEPT_FRACTION = 0.001
 # epsilon of the table, so that the light they leave behind is within every epsilon.
 FIXED_STEP_TOLERANCE = min(TOLERANCES)
 
-HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
-HEAD_FINE = "/usr/share/mricron/templates/ch2better.nii.gz"
+# The MRI heads: file names in Debian's mricron-data folder, or in the one --heads names.
+HEAD_FOLDER = "/usr/share/mricron/templates"
+head_folder = HEAD_FOLDER
+HEAD = "ch2.nii.gz"
+HEAD_FINE = "ch2better.nii.gz"
+# The sharpness study: half-widths of a spike of opacity at the middle of the range, as
+# fractions of the range, at this epsilon.
+SHARPNESS_WIDTHS = {False: (0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002), True: (0.2, 0.01)}
+SHARPNESS_TOLERANCE = 0.005
+SHARPNESS_PEAK = 0.6
 
 PATHS = ("CPU", "GL")
 # The GL mapper's settings by their VTK names, and their defaults (the class's own).
@@ -79,10 +102,12 @@ FRAMES_WHEN_SLOW = 3
 marschner_lobb = adaptivevolume.marschner_lobb
 
 
-def nifti(path):
+def nifti(name):
+    path = os.path.join(head_folder, name)
     if not os.path.exists(path):
-        raise SystemExit("missing %s: install Debian's mricron-data (Module/setup.sh does)" % path)
-    reader = vtk.vtkNIFTIImageReader()
+        raise SystemExit("missing %s: install Debian's mricron-data (Module/setup.sh does), or "
+                         "name the folder that holds it with --heads" % path)
+    reader = vtkNIFTIImageReader()
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
@@ -91,7 +116,7 @@ def nifti(path):
 def ramp(size):
     """A linear field s = x + y/2 + z/4 on size^3 points: trilinear interpolation is exact, so
     with a linear transfer function the integrand is smooth along every ray."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(size, size, size)
     z, y, x = np.mgrid[0:size, 0:size, 0:size].astype(np.float64)
     values = numpy_to_vtk((x + 0.5 * y + 0.25 * z).ravel(), deep=True)
@@ -104,7 +129,7 @@ def ramp(size):
 class Scene:
     name: str
     what: str
-    data: Callable[[], vtk.vtkImageData]
+    data: Callable[[], vtkImageData]
     preset: str
     view: Tuple[float, float, bool]  # azimuth, elevation (degrees) from the front, parallel
     pixels: int
@@ -126,6 +151,10 @@ def default_scenes(quick):
               "MRIHead", (0.0, 0.0, True), 48, side=True),
         Scene("ch2better", "MRI head ch2better (301x370x316, uint8, 0.5 mm)",
               lambda: nifti(HEAD_FINE), "MRIHead", (0.0, 0.0, True), 48, side=True),
+        Scene("ch2Band", "MRI head ch2, a thin band of opacity on skin and fat",
+              lambda: nifti(HEAD), "MRIHeadBand", (0.0, 0.0, True), 48, side=True),
+        Scene("ch2betterBand", "MRI head ch2better, a thin band of opacity on skin and fat",
+              lambda: nifti(HEAD_FINE), "MRIHeadBand", (0.0, 0.0, True), 48, side=True),
         Scene("Spike", "Marschner-Lobb 64^3, opacity spike of half-width 1%",
               lambda: marschner_lobb(64), "MarschnerLobbSpike", (30.0, 20.0, True), 64),
         Scene("OpaqueBand", "Marschner-Lobb 64^3, alpha = 1 band",
@@ -137,7 +166,7 @@ def default_scenes(quick):
 
 def volume_property(preset, data):
     low, high = data.GetPointData().GetScalars().GetRange()
-    prop = vtk.vtkVolumeProperty()
+    prop = vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
     adaptivevolume.apply_preset(preset, prop, low, high)
     return prop
@@ -190,12 +219,15 @@ def fixed_step_configs(steps):
 
 
 def adaptive_configs(tolerances, tunings):
-    """Ordered so that the GL mapper recompiles only when method or control change."""
-    return [Config(method, tolerance=eps, control=control, tuning=tuning)
-            for method in ("Coupled", "Decoupled")
-            for control in ("paper", "budget")
-            for tuning in tunings
-            for eps in tolerances]
+    """The budget control at the default steps, the paper control at the paper's tunings;
+    ordered so that the GL mapper recompiles only when method or control change."""
+    configs = []
+    for method in ("Coupled", "Decoupled"):
+        configs += [Config(method, tolerance=eps, control="budget", tuning="default")
+                    for eps in tolerances]
+        configs += [Config(method, tolerance=eps, control="paper", tuning=tuning)
+                    for tuning in tunings for eps in tolerances]
+    return configs
 
 
 def settings_of(config):
@@ -222,6 +254,7 @@ def configure(mapper, settings):
 
 MAPPER_DEFAULTS = {name: getattr(vtkAdaptiveVolumeMapper(), "Get" + name)()
                    for name in MAPPER_SETTINGS}
+TUNINGS["default"] = tuple(MAPPER_DEFAULTS[name] for name in ("InitialStep", "MinStep", "MaxStep"))
 
 
 # --- measuring ---------------------------------------------------------------------------------
@@ -291,11 +324,11 @@ class Progress:
 # What drew a run, as the tables name it.
 CPU_PATH = "vtkAdaptiveVolumeIntegrator" if adaptivevolume.COMPILED else "adaptivevolume._core"
 GL_PATH = "vtkAdaptiveVolumeMapper"
-PEERS = (("vtkOpenGLGPUVolumeRayCastMapper", "GL"), ("vtkFixedPointVolumeRayCastMapper", "CPU"))
+PEERS = ((vtkOpenGLGPUVolumeRayCastMapper, "GL"), (vtkFixedPointVolumeRayCastMapper, "CPU"))
 
 
 def add_volume(renderer, mapper, prop):
-    volume = vtk.vtkVolume()
+    volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
     adaptivevolume.attach(volume)
@@ -321,7 +354,7 @@ class Bench:
 
     def __init__(self, steps, tolerances, tunings, paths):
         self.steps, self.tolerances, self.tunings, self.paths = steps, tolerances, tunings, paths
-        self.window = vtk.vtkRenderWindow()
+        self.window = vtkRenderWindow()
         self.window.SetMultiSamples(0)
         self.window.SetSize(16, 16)
         self.window.Render()
@@ -335,12 +368,12 @@ class Bench:
         data = scene.data()
         prop = volume_property(scene.preset, data)
         spacing = min(data.GetSpacing())
-        renderer = vtk.vtkRenderer()
+        renderer = vtkRenderer()
         renderer.SetBackground(0.0, 0.0, 0.0)
         self.window.SetSize(scene.pixels, scene.pixels)
         self.window.AddRenderer(renderer)
-        probe = vtk.vtkVolume()  # sets the view from the bounds, then leaves
-        probe.SetMapper(vtk.vtkOpenGLGPUVolumeRayCastMapper())
+        probe = vtkVolume()  # sets the view from the bounds, then leaves
+        probe.SetMapper(vtkOpenGLGPUVolumeRayCastMapper())
         probe.GetMapper().SetInputData(data)
         renderer.AddVolume(probe)
         set_view(renderer, scene)
@@ -378,8 +411,8 @@ class Bench:
             mapper = vtkAdaptiveVolumeMapper()
             mapper.SetInputData(data)
             volume = add_volume(renderer, mapper, prop)
-            group = len(self.tolerances) * len(self.tunings)
-            programs = [fixed] + [adaptive[k:k + group] for k in range(0, len(adaptive), group)]
+            programs = [fixed] + [list(group) for _, group in itertools.groupby(
+                adaptive, key=lambda c: (c.method, c.control))]
             for program in programs:
                 batch = []
                 for config in program:
@@ -399,10 +432,11 @@ class Bench:
             renderer.RemoveVolume(volume)
 
         # The peers at the same steps, in world units.
-        for name, path in PEERS:
+        for peer_class, path in PEERS:
             if path not in self.paths:
                 continue
-            peer = getattr(vtk, name)()
+            name = peer_class.__name__
+            peer = peer_class()
             peer.SetInputData(data)
             peer.AutoAdjustSampleDistancesOff()
             peer.LockSampleDistanceToInputSpacingOff()
@@ -438,7 +472,7 @@ CONVERGENCE = {
 }
 # The adaptive series' steps there: h_max well above the scenes' so that epsilon, not h_max,
 # sets the step on smooth data.
-CONVERGENCE_TUNING = (0.5, 0.1, 16.0)
+CONVERGENCE_TUNING = (0.5, 0.1, 16.0)  # the budget control caps it at AVR_SAMPLE_CELLS
 # Fixed-step series there stop rays only where T < this / 4: no termination error to speak of.
 CONVERGENCE_FIXED_TOLERANCE = 1e-9
 # The reference there: well below the float32 resolution of the images.
@@ -465,9 +499,9 @@ def convergence(quick, progress):
         prop = volume_property("MarschnerLobbSmooth", data)
         # A unit distance of a tenth of the volume: rays absorb a fair share of their light.
         prop.SetScalarOpacityUnitDistance(points / 10.0)
-        renderer = vtk.vtkRenderer()
-        volume = vtk.vtkVolume()
-        volume.SetMapper(vtk.vtkOpenGLGPUVolumeRayCastMapper())
+        renderer = vtkRenderer()
+        volume = vtkVolume()
+        volume.SetMapper(vtkOpenGLGPUVolumeRayCastMapper())
         volume.GetMapper().SetInputData(data)
         renderer.AddVolume(volume)
         set_view(renderer, Scene("", "", None, "", (30.0, 20.0, True), pixels))
@@ -507,7 +541,7 @@ def convergence(quick, progress):
 COST = {False: {"volumes": (64, 128, 256), "images": (32, 64, 128), "volume": 128, "image": 64},
         True: {"volumes": (16, 24, 32), "images": (16, 24, 32), "volume": 24, "image": 24}}
 COST_CONFIGS = (Config("Riemann", step=0.5),
-                Config("Coupled", tolerance=0.005, control="budget", tuning="cpu"))
+                Config("Coupled", tolerance=0.005, control="budget", tuning="default"))
 
 
 def cost_cases(quick):
@@ -527,7 +561,7 @@ def cost_growth(quick, bench, progress):
                       (30.0, 20.0, True), pixels)
         data = scene.data()
         prop = volume_property(scene.preset, data)
-        renderer = vtk.vtkRenderer()
+        renderer = vtkRenderer()
         bench.window.SetSize(pixels, pixels)
         bench.window.AddRenderer(renderer)
         mapper = vtkAdaptiveVolumeMapper()
@@ -557,10 +591,82 @@ def cost_growth(quick, bench, progress):
     return rows
 
 
+# --- sharpness ---------------------------------------------------------------------------------
+
+
+def spike_property(data, width):
+    """An opacity spike of half-width `width` (a fraction of the data range) at its middle, the
+    presets' colour ramp."""
+    prop = volume_property("MarschnerLobbSmooth", data)
+    low, high = data.GetPointData().GetScalars().GetRange()
+    opacity = prop.GetScalarOpacity()
+    opacity.RemoveAllPoints()
+    for x, a in ((0.0, 0.0), (0.5 - width, 0.0), (0.5, SHARPNESS_PEAK), (0.5 + width, 0.0),
+                 (1.0, 0.0)):
+        opacity.AddPoint(low + x * (high - low), a)
+    return prop
+
+
+def sharpness_count(quick):
+    return 2 * len(SHARPNESS_WIDTHS[quick])
+
+
+def sharpness(quick, steps, progress):
+    """CPU path, epsilon = SHARPNESS_TOLERANCE: for a spike of each width, on the head and on
+    Marschner-Lobb, the oracle Riemann step (the coarsest of `steps` keeping epsilon) against
+    the default adaptive method, time and evaluations."""
+    datasets = [("MarschnerLobb64", lambda: marschner_lobb(64), False, 48),
+                ("ch2", lambda: nifti(HEAD), True, 40)]
+    if quick:
+        datasets = [("MarschnerLobb24", lambda: marschner_lobb(24), False, 16)]
+    rows = []
+    for name, make, side, pixels in datasets:
+        data = make()
+        renderer = vtkRenderer()
+        probe = vtkVolume()
+        probe.SetMapper(vtkOpenGLGPUVolumeRayCastMapper())
+        probe.GetMapper().SetInputData(data)
+        renderer.AddVolume(probe)
+        view = (0.0, 0.0, True) if side else (30.0, 20.0, True)
+        set_view(renderer, Scene("", "", None, "", view, pixels, side=side))
+        camera = renderer.GetActiveCamera()
+        for width in SHARPNESS_WIDTHS[quick]:
+            cpu = ImageIntegrator(data, spike_property(data, width))
+            reference, counted, _ = cpu.render(camera, pixels, pixels,
+                                               **settings_of(Config("Reference")))
+            covered = counted > 0
+
+            def measure(config):
+                (rgba, evaluations, _), seconds, _ = timed_cpu(cpu, camera, pixels, pixels,
+                                                               settings_of(config))
+                above = adaptivevolume.compare(rgba, reference, SHARPNESS_TOLERANCE, covered)
+                return (max(above["above"]), seconds,
+                        float(evaluations[covered].mean()) if covered.any() else 0.0)
+
+            oracle = None
+            for h in sorted(steps, reverse=True):
+                above, seconds, evaluations = measure(Config("Riemann", step=h))
+                if above <= KEPT_FRACTION:
+                    oracle = (h, seconds, evaluations)
+                    break
+            finest = measure(Config("Riemann", step=min(steps)))
+            above, seconds, evaluations = measure(Config("Coupled", tolerance=SHARPNESS_TOLERANCE,
+                                                         control="budget", tuning="default"))
+            rows.append({"data": name, "width": width, "adaptive_above": above,
+                         "adaptive_seconds": seconds, "adaptive_evaluations": evaluations,
+                         "oracle_step": oracle[0] if oracle else None,
+                         "oracle_seconds": oracle[1] if oracle else None,
+                         "oracle_evaluations": oracle[2] if oracle else None,
+                         "finest_seconds": finest[1], "finest_evaluations": finest[2]})
+            progress.step("sharpness: %s, half-width %g" % (name, width))
+    return rows
+
+
 # --- main --------------------------------------------------------------------------------------
 
 
 def main(argv=None):
+    global head_folder
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true",
                         help="tiny scenes and a subset of the methods (under a minute): a check "
@@ -572,13 +678,17 @@ def main(argv=None):
     parser.add_argument("--paths", nargs="+", choices=PATHS, default=list(PATHS),
                         help="the paths to measure, each with its peer (default: both; the "
                              "reference is rendered in any case)")
+    parser.add_argument("--heads", default=HEAD_FOLDER, metavar="DIR",
+                        help="the folder with %s and %s (default: %s)" % (HEAD, HEAD_FINE,
+                                                                        HEAD_FOLDER))
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    head_folder = args.heads
 
     if args.quick:
-        steps, tolerances, tunings = (0.5, BASELINE_STEP), (0.005,), ("cpu",)
+        steps, tolerances, tunings = (2.0, 0.5, BASELINE_STEP), (0.005,), ("cpu",)
     else:
-        steps, tolerances, tunings = RIEMANN_STEPS, TOLERANCES, tuple(TUNINGS)
+        steps, tolerances, tunings = RIEMANN_STEPS, TOLERANCES, PAPER_TUNINGS
     bench = Bench(steps, tolerances, tunings, args.paths)
     scenes = default_scenes(args.quick)
     if args.scenes:
@@ -591,7 +701,8 @@ def main(argv=None):
     wall = time.perf_counter()
     measure_convergence = "CPU" in args.paths
     progress = Progress(len(scenes) * bench.runs_per_scene()
-                        + (convergence_count(args.quick) if measure_convergence else 0)
+                        + (convergence_count(args.quick) + sharpness_count(args.quick)
+                           if measure_convergence else 0)
                         + len(cost_cases(args.quick)) * len(COST_CONFIGS))
 
     runs, images = [], {}
@@ -600,26 +711,29 @@ def main(argv=None):
         runs += scene_runs
         images[scene.name] = (scene, scene_images, scene_runs)
     convergence_rows = convergence(args.quick, progress) if measure_convergence else []
+    sharpness_rows = sharpness(args.quick, steps, progress) if measure_convergence else []
     cost_rows = cost_growth(args.quick, bench, progress)
 
     machine = {
         "date": started,
-        "command": " ".join(["bash Testing/Benchmarks/run-benchmark.sh"] + list(
+        # The command that ran this, as the wrapper that called it says (run-benchmark-gpu.sh).
+        "command": " ".join([os.environ.get("AVR_BENCHMARK_COMMAND",
+                                            "bash Testing/Benchmarks/run-benchmark.sh")] + list(
             sys.argv[1:] if argv is None else argv)),
         "cpu": report.cpu_name(),
         "cores": os.cpu_count(),
         "system": "%s %s" % (platform.system(), platform.release()),
-        "vtk": vtk.vtkVersion.GetVTKVersion(),
+        "vtk": vtkVersion.GetVTKVersion(),
         "renderer": bench.renderer_string,
         "seconds": time.perf_counter() - wall,
         "quick": args.quick,
         "variant": "compiled" if adaptivevolume.COMPILED else "Python (PyPI's VTK)",
         "paths": args.paths,
     }
-    report.write_all(args.out, machine, runs, images, convergence_rows, cost_rows,
+    report.write_all(args.out, machine, runs, images, convergence_rows, cost_rows, sharpness_rows,
                      tolerances=TOLERANCES, table_tolerance=TABLE_TOLERANCE,
                      kept_fraction=KEPT_FRACTION, baseline_step=BASELINE_STEP,
-                     readme=args.readme)
+                     sharpness_tolerance=SHARPNESS_TOLERANCE, readme=args.readme)
     print("wrote %s (%.0f s)" % (args.out, machine["seconds"]))
     return 0
 
