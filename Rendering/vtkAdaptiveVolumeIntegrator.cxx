@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeIntegrator);
 
@@ -226,13 +227,7 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
     vtkErrorMacro(<< "No camera: call SetCamera() before Update().");
     return 1;
   }
-  const int width = this->OutputSize[0], height = this->OutputSize[1];
-  if (width < 1 || height < 1)
-  {
-    vtkErrorMacro(<< "The output size must be at least 1 x 1 (got " << width << " x " << height
-                  << ").");
-    return 1;
-  }
+  const int width = std::max(this->OutputSize[0], 1), height = std::max(this->OutputSize[1], 1);
 
   const vtkAdaptiveVolumeModel& model = this->Internals->Model;
   const avr::Scene scene = model.GetScene();
@@ -242,16 +237,25 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
   vtkNew<vtkMatrix4x4> toWorld;
   toWorld->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / height, -1.0, 1.0));
+  const double determinant = toWorld->Determinant();
   toWorld->Invert();
   avr::ImageRays rays;
-  rays.Width = width;
-  rays.Height = height;
+  rays.Width = this->OutputSize[0];
+  rays.Height = this->OutputSize[1];
   for (int r = 0; r < 4; ++r)
   {
     for (int c = 0; c < 4; ++c)
     {
-      rays.NdcToWorld[c][r] = toWorld->GetElement(r, c); // GLM is column-major
+      // GLM is column-major; a singular projection has no inverse (CheckRays says so).
+      rays.NdcToWorld[c][r] = determinant != 0.0 ? toWorld->GetElement(r, c)
+                                                 : std::numeric_limits<double>::quiet_NaN();
     }
+  }
+  const std::string raysError = avr::CheckRays(rays);
+  if (!raysError.empty())
+  {
+    vtkErrorMacro(<< "Cannot render: " << raysError << ".");
+    return 1;
   }
 
   output->SetExtent(0, width - 1, 0, height - 1, 0, 0);

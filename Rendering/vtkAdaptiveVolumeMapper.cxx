@@ -14,10 +14,12 @@
 #include "avrRayCastFS.h"
 #include "avrRiemannFS.h"
 
+#include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -29,6 +31,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWeakPointer.h"
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 
@@ -51,6 +55,7 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   int TablesFieldVersion = -1;
   int TablesTransferVersion = -1;
   avr::ShaderTables Tables;
+  avr::ShaderView View; // this frame's camera
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;               // the switches of what is installed there
@@ -385,6 +390,9 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   in.ToleranceWarning = clamped;
   if (!this->UpdateSceneTextures(ren, vol))
   {
+    // The model has said what it cannot read; the stock ray caster draws what VTK makes of it,
+    // as the Python variant (which cannot stop VTK's own render) does.
+    this->RenderStock(ren, vol, "an input or volume property it cannot read (see the error)");
     return;
   }
   if (in.Tables.PieceCount > avr::ShaderMaxPieces)
@@ -397,6 +405,18 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
 
   // One table sample distance for every step (a voxel): tau undoes its correction.
   this->SetSampleDistance(static_cast<float>(in.Tables.VoxelSize));
+  vtkCamera* camera = ren->GetActiveCamera();
+  glm::dmat4 dataToWorld;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      dataToWorld[c][r] = vol->GetMatrix()->GetElement(r, c); // GLM is column-major
+    }
+  }
+  in.View = avr::ViewInData(glm::make_vec3(camera->GetPosition()),
+    glm::make_vec3(camera->GetFocalPoint()), camera->GetClippingRange()[0],
+    camera->GetClippingRange()[1], dataToWorld);
   this->InstallShader(vol);
   in.Active = true;
   in.UniformsSet = false;
@@ -429,7 +449,7 @@ void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, v
   program->SetUniformi("avr_blocks", in.Blocks->GetTextureUnit());
   program->SetUniformi("avr_transfer", in.Transfer->GetTextureUnit());
   for (const avr::ShaderUniform& u :
-    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables))
+    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables, in.View))
   {
     const float* v = u.Values.data();
     switch (u.Values.size())

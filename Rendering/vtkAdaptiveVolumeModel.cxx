@@ -152,6 +152,10 @@ bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* rep
     vtkErrorWithObjectMacro(reporter, << "Unusable volume property: " << error << ".");
     return false;
   }
+  if (!this->Transfer.GetWarning().empty())
+  {
+    vtkWarningWithObjectMacro(reporter, << this->Transfer.GetWarning());
+  }
   this->TransferSource = p;
   this->TransferTime = p->GetMTime();
   this->TransferValid = true;

@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # The README's test command: set up and build if needed, then run the whole suite with CTest
-# (rendering tests get an X server of their own: Xvfb, Mesa llvmpipe, stopped at the end), then
-# the Python package's tests on VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh).
+# (rendering tests get an X server of their own: Xvfb, Mesa llvmpipe, stopped at the end), the
+# core's unit tests under the sanitizers (Testing/Sanitizers), then the Python package's tests
+# on VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
 source "$avr_root/Module/xvfb.sh"
 (cd "$avr_build" && ctest --output-on-failure -j2 "$@")
+# The core's unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
+avr_sanitized="$avr_build/sanitizers"
+[ -f "$avr_sanitized/CMakeCache.txt" ] ||
+  cmake -S "$avr_root/Testing/Sanitizers" -B "$avr_sanitized" -G Ninja >/dev/null
+cmake --build "$avr_sanitized" -- -j2
+(cd "$avr_sanitized" && ctest --output-on-failure)
 bash "$avr_root/Testing/Python/run-pypi-tests.sh"

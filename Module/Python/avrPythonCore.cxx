@@ -15,9 +15,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace py = pybind11;
 
@@ -89,32 +95,91 @@ avr::TransferFunction MakeTransfer(Doubles opacity, bool clampOpacity, Doubles c
   return transfer;
 }
 
+// The settings by their VTK names, over a Settings (the enumerations as ints): read from a
+// dictionary (a name the VTK classes do not have, or a value of the wrong type, is refused by
+// name; a bool is no number here, though Python counts it as one) or written into one.
+struct SettingsFields
+{
+  SettingsFields() = default;
+  SettingsFields(const SettingsFields&) = delete; // Fields point into this object
+  SettingsFields& operator=(const SettingsFields&) = delete;
+
+  avr::Settings Values;
+  int Method = static_cast<int>(Values.IntegrationMethod);
+  int Control = static_cast<int>(Values.Control);
+  int Placement = static_cast<int>(Values.Placement);
+  struct Field
+  {
+    const char* Name;
+    double* Real;
+    int* Integer;
+  };
+  const Field Fields[10] = { { "IntegrationMethod", nullptr, &Method },
+    { "ErrorControl", nullptr, &Control }, { "RiemannPlacement", nullptr, &Placement },
+    { "Tolerance", &Values.Tolerance, nullptr }, { "InitialStep", &Values.InitialStep, nullptr },
+    { "MinStep", &Values.MinStep, nullptr }, { "MaxStep", &Values.MaxStep, nullptr },
+    { "RiemannStep", &Values.RiemannStep, nullptr },
+    { "ReferenceTolerance", &Values.ReferenceTolerance, nullptr },
+    { "MaxStepsPerRay", nullptr, &Values.MaxStepsPerRay } };
+
+  void Read(const py::dict& d)
+  {
+    for (const auto& item : d)
+    {
+      const std::string name = py::str(item.first);
+      const Field* field = nullptr;
+      for (const Field& f : this->Fields)
+      {
+        field = name == f.Name ? &f : field;
+      }
+      if (!field)
+      {
+        throw std::invalid_argument("unknown setting \"" + name + "\"");
+      }
+      const py::handle value = item.second;
+      if (py::isinstance<py::bool_>(value) ||
+        !py::hasattr(value, field->Real ? "__float__" : "__index__"))
+      {
+        throw std::invalid_argument(name + " must be " + (field->Real ? "a number" : "an integer") +
+          " (got " + std::string(py::repr(value)) + ")");
+      }
+      if (field->Real)
+      {
+        *field->Real = py::float_(value.attr("__float__")()).cast<double>();
+        continue;
+      }
+      int overflow = 0;
+      const long long v =
+        PyLong_AsLongLongAndOverflow(py::int_(value.attr("__index__")()).ptr(), &overflow);
+      if (overflow != 0 || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      {
+        throw std::invalid_argument(
+          name + " is out of range (got " + std::string(py::repr(value)) + ")");
+      }
+      *field->Integer = static_cast<int>(v);
+    }
+    this->Values.IntegrationMethod = static_cast<avr::Method>(this->Method);
+    this->Values.Control = static_cast<avr::ErrorControl>(this->Control);
+    this->Values.Placement = static_cast<avr::RiemannPlacement>(this->Placement);
+  }
+
+  py::dict Write() const
+  {
+    py::dict d;
+    for (const Field& f : this->Fields)
+    {
+      d[f.Name] = f.Real ? py::cast(*f.Real) : py::cast(*f.Integer);
+    }
+    return d;
+  }
+};
+
 // The settings in voxel units, as the VTK classes take them, to the core's world lengths.
 avr::Settings MakeSettings(const py::dict& d, double voxel)
 {
-  avr::Settings s;
-  auto get = [&d](const char* key, auto& value) {
-    if (d.contains(key))
-    {
-      value = d[key].cast<std::remove_reference_t<decltype(value)>>();
-    }
-  };
-  int method = static_cast<int>(s.IntegrationMethod), control = static_cast<int>(s.Control),
-      placement = static_cast<int>(s.Placement);
-  get("IntegrationMethod", method);
-  get("ErrorControl", control);
-  get("RiemannPlacement", placement);
-  s.IntegrationMethod = static_cast<avr::Method>(method);
-  s.Control = static_cast<avr::ErrorControl>(control);
-  s.Placement = static_cast<avr::RiemannPlacement>(placement);
-  get("Tolerance", s.Tolerance);
-  get("InitialStep", s.InitialStep);
-  get("MinStep", s.MinStep);
-  get("MaxStep", s.MaxStep);
-  get("RiemannStep", s.RiemannStep);
-  get("ReferenceTolerance", s.ReferenceTolerance);
-  get("MaxStepsPerRay", s.MaxStepsPerRay);
-  return avr::InWorldLengths(s, voxel);
+  SettingsFields fields;
+  fields.Read(d);
+  return avr::InWorldLengths(fields.Values, voxel);
 }
 
 // A volume and its transfer functions in the core's form, and their index, kept between
@@ -132,14 +197,33 @@ struct ImageScene
   avr::SceneIndex Index;
 };
 
-// One ray per pixel centre of a width x height image, rows shared among the cores.
-py::tuple IntegrateImage(
-  const ImageScene& image, Doubles ndcToWorld, int width, int height, const py::dict& settings)
+// The threads to integrate with: \p requested if positive, else one per core this process
+// may run on.
+unsigned ThreadCount(int requested)
 {
-  if (width < 1 || height < 1)
+  if (requested > 0)
   {
-    throw std::invalid_argument("the image must be at least 1 x 1");
+    return static_cast<unsigned>(requested);
   }
+#ifdef __linux__
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof(cpus), &cpus) == 0)
+  {
+    return static_cast<unsigned>(std::max(1, CPU_COUNT(&cpus)));
+  }
+#endif
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// One ray per pixel centre of a width x height image, rows shared among the threads. The
+// calling thread waits without the GIL and looks for signals (Ctrl-C) every
+// SignalCheckInterval: on one, the rows not yet begun are skipped and the signal's exception
+// raised.
+constexpr std::chrono::milliseconds SignalCheckInterval(50);
+
+py::tuple IntegrateImage(const ImageScene& image, Doubles ndcToWorld, int width, int height,
+  const py::dict& settings, int threads)
+{
   if (ndcToWorld.ndim() != 2 || ndcToWorld.shape(0) != 4 || ndcToWorld.shape(1) != 4)
   {
     throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
@@ -160,31 +244,52 @@ py::tuple IntegrateImage(
       rays.NdcToWorld[c][r] = ndcToWorld.at(r, c); // numpy rows, GLM columns
     }
   }
+  const std::string unusable = avr::CheckRays(rays);
+  if (!unusable.empty())
+  {
+    throw std::invalid_argument("Cannot render: " + unusable);
+  }
   py::array_t<float> rgba({ height, width, 4 });
   py::array_t<int> evaluations({ height, width });
   float* colorOut = rgba.mutable_data();
   int* countOut = evaluations.mutable_data();
   const avr::Scene scene{ &image.Field, &image.Transfer, &image.Index };
-  std::atomic<int> nextRow(0);
+  std::atomic<int> nextRow(0), running(0);
+  std::atomic<bool> interrupted(false);
   std::atomic<long long> truncated(0);
+  auto work = [&] {
+    for (int row; !interrupted && (row = nextRow++) < height;)
+    {
+      truncated += avr::IntegrateRow(scene, s, rays, row, colorOut, countOut).TruncatedRays;
+    }
+    --running;
+  };
+  std::vector<std::thread> pool(ThreadCount(threads));
+  running = static_cast<int>(pool.size());
   {
     py::gil_scoped_release release;
-    auto work = [&] {
-      for (int row; (row = nextRow++) < height;)
-      {
-        truncated += avr::IntegrateRow(scene, s, rays, row, colorOut, countOut).TruncatedRays;
-      }
-    };
-    std::vector<std::thread> threads(std::max(1u, std::thread::hardware_concurrency()) - 1);
-    for (std::thread& t : threads)
+    for (std::thread& t : pool)
     {
       t = std::thread(work);
     }
-    work();
-    for (std::thread& t : threads)
+    while (running > 0)
+    {
+      std::this_thread::sleep_for(SignalCheckInterval);
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0)
+      {
+        interrupted = true;
+        break;
+      }
+    }
+    for (std::thread& t : pool)
     {
       t.join();
     }
+  }
+  if (interrupted)
+  {
+    throw py::error_already_set();
   }
   return py::make_tuple(rgba, evaluations, truncated.load());
 }
@@ -200,21 +305,8 @@ PYBIND11_MODULE(_core, m)
 {
   m.doc() = "The VTK-free core of adaptivevolume: integration, shader inputs, test data.";
 
-  m.def("defaults", [] {
-    const avr::Settings s;
-    py::dict d;
-    d["IntegrationMethod"] = static_cast<int>(s.IntegrationMethod);
-    d["ErrorControl"] = static_cast<int>(s.Control);
-    d["RiemannPlacement"] = static_cast<int>(s.Placement);
-    d["Tolerance"] = s.Tolerance;
-    d["InitialStep"] = s.InitialStep;
-    d["MinStep"] = s.MinStep;
-    d["MaxStep"] = s.MaxStep;
-    d["RiemannStep"] = s.RiemannStep;
-    d["ReferenceTolerance"] = s.ReferenceTolerance;
-    d["MaxStepsPerRay"] = s.MaxStepsPerRay;
-    return d;
-  }, "The integrators' defaults (lengths in voxel units), as the VTK classes have them.");
+  m.def("defaults", [] { return SettingsFields().Write(); },
+    "The integrators' defaults (lengths in voxel units), as the VTK classes have them.");
   m.def("method_name", [](int v) { return avr::MethodName(static_cast<avr::Method>(v)); });
   m.def("error_control_name",
     [](int v) { return avr::ErrorControlName(static_cast<avr::ErrorControl>(v)); });
@@ -250,11 +342,15 @@ PYBIND11_MODULE(_core, m)
       py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
       py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
       py::arg("unit_distance"))
+    .def_property_readonly("warning",
+      [](const ImageScene& s) { return s.Transfer.GetWarning(); },
+      "What the core changed of the transfer functions (nodes outside [0, 1]), else empty.")
     .def("integrate", &IntegrateImage, py::arg("ndc_to_world"), py::arg("width"),
-      py::arg("height"), py::arg("settings"),
+      py::arg("height"), py::arg("settings"), py::arg("threads") = 0,
       "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
       "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated "
-      "rays).");
+      "rays). threads: how many to use (0: one per core the process may run on). Ctrl-C "
+      "interrupts it.");
 
   py::class_<ShaderScene>(m, "ShaderScene",
     "The block grid, transfer-function pieces and texel mapping the GLSL integrator reads.")
@@ -293,16 +389,37 @@ PYBIND11_MODULE(_core, m)
       "piece_search_steps", [](const ShaderScene& s) { return s.Tables.PieceSearchSteps; })
     .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
     .def("uniforms",
-      [](const ShaderScene& s, const py::dict& settings) {
+      [](const ShaderScene& s, const py::dict& settings, const std::vector<double>& position,
+        const std::vector<double>& focalPoint, const std::vector<double>& clippingRange,
+        Doubles dataToWorld) {
+        if (clippingRange.size() != 2 || dataToWorld.ndim() != 2 || dataToWorld.shape(0) != 4 ||
+          dataToWorld.shape(1) != 4)
+        {
+          throw std::invalid_argument("clipping_range needs 2 values, data_to_world 4 x 4");
+        }
+        glm::dmat4 matrix;
+        for (int r = 0; r < 4; ++r)
+        {
+          for (int c = 0; c < 4; ++c)
+          {
+            matrix[c][r] = dataToWorld.at(r, c); // numpy rows, GLM columns
+          }
+        }
+        const avr::ShaderView view = avr::ViewInData(Vec3(position, "position"),
+          Vec3(focalPoint, "focal_point"), clippingRange[0], clippingRange[1], matrix);
         py::list out;
         for (const avr::ShaderUniform& u :
-          avr::ShaderUniforms(MakeSettings(settings, s.Tables.VoxelSize), s.Tables))
+          avr::ShaderUniforms(MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view))
         {
           out.append(py::make_tuple(u.Name, u.Integer, u.Values));
         }
         return out;
       },
-      "(name, integer, values) of the shader's uniforms for settings in voxel units.");
+      py::arg("settings"), py::arg("position"), py::arg("focal_point"),
+      py::arg("clipping_range"), py::arg("data_to_world"),
+      "(name, integer, values) of the shader's uniforms for settings in voxel units and a "
+      "camera (position, focal point, clipping range) viewing a volume placed by data_to_world "
+      "(its 4 x 4 matrix).");
 
   m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
     "Empty where the GLSL integrates at this tolerance, else what it does instead.");

@@ -224,12 +224,25 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                 shader.ClearFragmentShaderReplacement(tag, True)
             self._installed = None
 
-    def _window(self, volume):
+    def _renderer(self, volume):
         for i in range(volume.GetNumberOfConsumers()):
             consumer = volume.GetConsumer(i)
             if isinstance(consumer, vtkRenderer) and consumer.GetRenderWindow() is not None:
-                return consumer.GetRenderWindow()
+                return consumer
         return None
+
+    def _window(self, volume):
+        renderer = self._renderer(volume)
+        return renderer.GetRenderWindow() if renderer is not None else None
+
+    def _uniforms(self, volume):
+        """(name, integer, values) of the shader's uniforms for this frame's camera."""
+        renderer = self._renderer(volume)
+        camera = renderer.GetActiveCamera()
+        matrix = volume.GetMatrix()
+        data_to_world = [[matrix.GetElement(r, c) for c in range(4)] for r in range(4)]
+        return self._scene.uniforms(self._valid, camera.GetPosition(), camera.GetFocalPoint(),
+                                    camera.GetClippingRange(), data_to_world)
 
     def _update_scene(self, volume, image, window):
         """The core's shader tables, rebuilt when the input or the property change."""
@@ -264,7 +277,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             self._exact, self._evaluations, self._scene.piece_search_steps, self._sources)
         uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
         # VTK's declarations of the custom uniforms, less those the GLSL declares itself.
-        ours = {name for name, _, _ in self._scene.uniforms(self._valid)}
+        ours = {name for name, _, _ in self._uniforms(volume)}
         ours |= {BLOCK_SAMPLER, TRANSFER_SAMPLER, FRAME_UNIFORMS[1]}
         custom = "".join(line + "\n" for line in uniforms.GetDeclarations().splitlines()
                          if line.split()[-1].split("[")[0].rstrip(";") not in ours)
@@ -282,7 +295,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
 
     def _set_uniforms(self, volume):
         uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
-        for name, integer, values in self._scene.uniforms(self._valid):
+        for name, integer, values in self._uniforms(volume):
             if len(values) == 1:
                 if integer:
                     uniforms.SetUniformi(name, int(values[0]))
@@ -326,7 +339,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             self._update_scene(volume, image, window)
         except ValueError as error:
             _message("Error", self, str(error))
-            self._render_stock(volume, "input it cannot read")
+            self._render_stock(volume,
+                               "an input or volume property it cannot read (see the error)")
             return
         if self._scene.piece_count > _core.MAX_PIECES:
             self._render_stock(volume, "transfer functions of more than %d pieces"

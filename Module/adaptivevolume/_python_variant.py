@@ -31,10 +31,11 @@ class ImageIntegrator:
     """The CPU path over one image and volume property: one ray per pixel centre of a camera's
     image as a vtkRenderer of that size places them, the settings by their VTK names (the
     integrator's defaults for those not given; IntegrationMethod=3 is the reference). The
-    core's copy of the scene is kept between renders."""
+    core's copy of the scene is kept between renders. threads: how many to integrate with
+    (0: one per core this process may run on). Ctrl-C interrupts a render."""
 
-    def __init__(self, image, prop):
-        self.image, self.prop = image, prop
+    def __init__(self, image, prop, threads=0):
+        self.image, self.prop, self.threads = image, prop, threads
         self._cache = _scene.SceneCache()
 
     def render(self, camera, width, height, **settings):
@@ -42,13 +43,13 @@ class ImageIntegrator:
         bottom-up as VTK's images; ValueError on what cannot be integrated."""
         self._cache.update(self.image, self.prop)
         rgba, evaluations, truncated = self._cache.scene.integrate(
-            _scene.ndc_to_world(camera, width, height), width, height, settings)
+            _scene.ndc_to_world(camera, width, height), width, height, settings, self.threads)
         return rgba.reshape(-1, 4), evaluations.reshape(-1), truncated
 
 
-def integrate_image(image, prop, camera, width, height, **settings):
+def integrate_image(image, prop, camera, width, height, threads=0, **settings):
     """One image of the CPU path (ImageIntegrator.render, without keeping the scene)."""
-    return ImageIntegrator(image, prop).render(camera, width, height, **settings)
+    return ImageIntegrator(image, prop, threads).render(camera, width, height, **settings)
 
 
 def _render_float(renderer):

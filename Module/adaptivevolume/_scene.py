@@ -1,6 +1,8 @@
 """VTK's objects read into the numpy arrays the numerical core takes (adaptivevolume._core),
 as the compiled module's vtkAdaptiveVolumeModel reads them: one component of point scalars,
 origin at the extent's first point, component 0's piecewise-linear transfer functions."""
+import warnings
+
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -14,9 +16,9 @@ TEXEL_UNITS = {np.dtype(np.uint8): _core.UNSIGNED_BYTE_TEXEL_UNIT,
 def read_field(image):
     """(scalars (nz, ny, nx) float64, origin, spacing, range, texel unit) of a vtkImageData;
     raises ValueError with the compiled module's messages on what it cannot integrate."""
-    scalars = image.GetPointData().GetScalars() if image is not None else None
-    dims = image.GetDimensions() if image is not None else (0, 0, 0)
-    if image is None or image.GetNumberOfPoints() == 0 or min(dims) < 1:
+    scalars = image.GetPointData().GetScalars()
+    dims = image.GetDimensions()
+    if image.GetNumberOfPoints() == 0 or min(dims) < 1:
         raise ValueError("The input's extent is empty.")
     if scalars is None:
         raise ValueError("The input has no point scalars.")
@@ -61,10 +63,15 @@ def read_transfer(prop):
 
 
 def ndc_to_world(camera, width, height):
-    """The inverse of the camera's composite projection for a width x height viewport."""
-    matrix = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+    """The inverse of the camera's composite projection for a width x height viewport (NaN
+    where it has none)."""
+    aspect = width / height if height > 0 else 1.0  # the core refuses the size itself
+    matrix = camera.GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)
     forward = np.array([[matrix.GetElement(r, c) for c in range(4)] for r in range(4)])
-    return np.linalg.inv(forward)
+    try:
+        return np.linalg.inv(forward)
+    except np.linalg.LinAlgError:
+        return np.full((4, 4), np.nan)  # the core says what is wrong with the camera
 
 
 def nearest(prop):
@@ -82,12 +89,16 @@ class SceneCache:
         self.texel_unit = 0.0
 
     def update(self, image, prop):
+        if image is None:
+            raise ValueError("No input image data.")
         key = (id(image), image.GetMTime(), id(prop), prop.GetMTime(), nearest(prop))
         if key != self._key:
             values, origin, spacing, self.range, self.texel_unit = read_field(image)
             opacity, clamp_opacity, color, clamp_color, unit = read_transfer(prop)
             self.scene = _core.ImageScene(values, origin, spacing, nearest(prop), opacity,
                                           clamp_opacity, color, clamp_color, unit)
+            if self.scene.warning:
+                warnings.warn(self.scene.warning, stacklevel=3)
             self._key = key
             return True
         return False

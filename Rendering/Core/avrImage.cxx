@@ -1,7 +1,31 @@
 #include "avrImage.h"
 
+#include <cmath>
+
 namespace avr
 {
+//------------------------------------------------------------------------------
+std::string CheckRays(const ImageRays& rays)
+{
+  if (rays.Width < 1 || rays.Height < 1)
+  {
+    return "the image must be at least 1 x 1 (got " + std::to_string(rays.Width) + " x " +
+      std::to_string(rays.Height) + ")";
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!std::isfinite(rays.NdcToWorld[c][r]))
+      {
+        return "the camera's projection cannot be inverted (is its view up parallel to its "
+               "direction of projection, or its position its focal point?)";
+      }
+    }
+  }
+  return std::string();
+}
+
 //------------------------------------------------------------------------------
 RowCost IntegrateRow(const Scene& scene, const Settings& settings, const ImageRays& rays,
   int row, float* rgba, int* evaluations)

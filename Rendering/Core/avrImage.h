@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <string>
 
 namespace avr
 {
@@ -24,6 +25,11 @@ struct RowCost
   std::int64_t Evaluations = 0;
   std::int64_t TruncatedRays = 0;
 };
+
+/// Empty when the rays are usable, else what is wrong: a projection that is singular or not
+/// finite (a camera whose view up is parallel to its direction of projection, or whose
+/// position is its focal point).
+std::string CheckRays(const ImageRays& rays);
 
 /// Integrates the rays of image row \p row into \p rgba (premultiplied, 4 floats per pixel)
 /// and \p evaluations (one per pixel), both for the whole image; rays that miss the volume

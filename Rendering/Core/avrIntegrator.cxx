@@ -136,11 +136,12 @@ void transmittanceAtNodes(const Scene& scene, const Ray& ray, double a, double h
 }
 
 // The outer integral of C tau T over the inner step [a, a + H], with T(a) = Ta, in sub-steps
-// of its own adaptive size hOut and tolerance slope * hOut. The inner step's nodes serve its
-// first sub-step when that covers the whole inner step.
+// of its own adaptive size hOut and tolerance slope * hOut, added to color; brightest gets the
+// largest colour of their nodes. The inner step's nodes serve its first sub-step when that
+// covers the whole inner step.
 void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings, double slope,
   double roundOff, double a, double H, double Ta, const StepNodes& inner, double& hOut,
-  int& outerSuccesses, glm::dvec3& color, RayResult& result)
+  int& outerSuccesses, glm::dvec3& color, glm::dvec3& brightest, RayResult& result)
 {
   const double b = a + H;
   // A step at h_min passes; the margin is the one the step ends snap with.
@@ -182,6 +183,10 @@ void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
       continue;
     }
     color += richardson(D, S);
+    for (const Sample& node : n.Node)
+    {
+      brightest = glm::max(brightest, node.Color);
+    }
     result.ErrorEstimate += E;
     Tx = T[4];
     x += g;
@@ -247,6 +252,26 @@ std::string Validate(const Settings& s)
   positive("MaxStep", s.MaxStep);
   positive("RiemannStep", s.RiemannStep);
   positive("ReferenceTolerance", s.ReferenceTolerance);
+  if (s.Tolerance >= 1.0)
+  {
+    why << "Tolerance must be below 1, the whole range of a channel (got " << s.Tolerance << "). ";
+  }
+  if (s.ReferenceTolerance < MinReferenceTolerance)
+  {
+    why << "ReferenceTolerance must be at least " << MinReferenceTolerance
+        << ", what double precision resolves (got " << s.ReferenceTolerance << "). ";
+  }
+  auto enumeration = [&why](const char* name, int v, int last) {
+    if (v < 0 || v > last)
+    {
+      why << name << " must be one of 0.." << last << " (got " << v << "). ";
+    }
+  };
+  enumeration("IntegrationMethod", static_cast<int>(s.IntegrationMethod),
+    static_cast<int>(Method::Reference));
+  enumeration("ErrorControl", static_cast<int>(s.Control), static_cast<int>(ErrorControl::Paper));
+  enumeration("RiemannPlacement", static_cast<int>(s.Placement),
+    static_cast<int>(RiemannPlacement::Stock));
   if (why.tellp() == 0)
   {
     if (s.MinStep > s.MaxStep)
@@ -336,6 +361,7 @@ RayResult IntegratePaper(const Scene& scene, const Ray& ray, const Settings& set
   glm::dvec3 color(0.0);
   double hInner = std::min(settings.InitialStep, L);
   double hOuter = hInner;
+  glm::dvec3 brightest(0.0); // the largest colour of the outer steps' nodes
   int innerSuccesses = 1; // as the slides: the first success already doubles
   int outerSuccesses = 1;
   StepNodes n;
@@ -374,8 +400,8 @@ RayResult IntegratePaper(const Scene& scene, const Ray& ray, const Settings& set
         hOuter = h;
         outerSuccesses = 1;
       }
-      outerIntegral(
-        scene, ray, settings, slope, roundOff, t, h, T, n, hOuter, outerSuccesses, color, result);
+      outerIntegral(scene, ray, settings, slope, roundOff, t, h, T, n, hOuter, outerSuccesses,
+        color, brightest, result);
     }
     T *= std::exp(-innerIntegral);
     t += h;
@@ -386,7 +412,9 @@ RayResult IntegratePaper(const Scene& scene, const Ray& ray, const Settings& set
   {
     result.ErrorEstimate += T; // the light left behind by early termination
   }
-  result.Rgba = glm::dvec4(color, 1.0 - T);
+  // No more light than the ray absorbs in its brightest colour: where tau h >> 1 the outer
+  // rule overshoots that by orders of magnitude (elsewhere this is the scheme as published).
+  result.Rgba = glm::dvec4(glm::min(color, (1.0 - T) * brightest), 1.0 - T);
   return result;
 }
 

@@ -60,6 +60,10 @@ const char* PlacementName(RiemannPlacement placement);
 /// lengths times \p voxel, the smallest spacing.
 Settings InWorldLengths(Settings voxelUnits, double voxel);
 
+/// The smallest ReferenceTolerance: the reference's panels agree to the round-off of a ray's
+/// sums in double and no closer, so that below it their refinement could not stop.
+constexpr double MinReferenceTolerance = 1e-12;
+
 /// Empty when the settings are usable, else what is wrong with them.
 std::string Validate(const Settings& settings);
 

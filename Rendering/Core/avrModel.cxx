@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace avr
 {
@@ -12,6 +13,48 @@ namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double NotANumber = std::numeric_limits<double>::quiet_NaN();
+
+// Empty if every node of the function is finite, else which one is not.
+std::string NonFiniteNode(const std::vector<TransferFunction::Node>& nodes, int values, const char* what)
+{
+  for (size_t i = 0; i < nodes.size(); ++i)
+  {
+    const TransferFunction::Node& n = nodes[i];
+    bool finite = std::isfinite(n.X);
+    for (int c = 0; c < values; ++c)
+    {
+      finite = finite && std::isfinite(n.Value[c]);
+    }
+    if (!finite)
+    {
+      std::ostringstream text;
+      text << what << " node " << i << " is not finite (x = " << n.X << ", value = " << n.Value.x;
+      for (int c = 1; c < values; ++c)
+      {
+        text << ", " << n.Value[c];
+      }
+      text << ")";
+      return text.str();
+    }
+  }
+  return std::string();
+}
+
+// True if a node's value lies outside [0, 1] in one of its first \p values components.
+bool OutsideUnit(const std::vector<TransferFunction::Node>& nodes, int values)
+{
+  for (const TransferFunction::Node& n : nodes)
+  {
+    for (int c = 0; c < values; ++c)
+    {
+      if (n.Value[c] < 0.0 || n.Value[c] > 1.0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -188,6 +231,15 @@ bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::ve
     *error = "the scalar opacity unit distance must be positive";
     return false;
   }
+  for (const std::string& nonFinite : { NonFiniteNode(opacity, 1, "the scalar opacity function's"),
+         NonFiniteNode(color, 3, "the colour transfer function's") })
+  {
+    if (!nonFinite.empty())
+    {
+      *error = nonFinite;
+      return false;
+    }
+  }
   auto byX = [](const Node& a, const Node& b) { return a.X < b.X; };
   if (!std::is_sorted(opacity.begin(), opacity.end(), byX) ||
     !std::is_sorted(color.begin(), color.end(), byX))
@@ -195,48 +247,39 @@ bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::ve
     *error = "transfer function nodes must be sorted by scalar";
     return false;
   }
+  this->Warning.clear();
+  if (OutsideUnit(opacity, 1))
+  {
+    this->Warning += "Opacity nodes outside [0, 1] are clamped to it between the nodes. ";
+  }
+  if (OutsideUnit(color, 3))
+  {
+    this->Warning += "Colour nodes outside [0, 1] are clamped to it between the nodes. ";
+  }
+  if (!this->Warning.empty())
+  {
+    this->Warning.pop_back();
+  }
   this->OpacityNodes = std::move(opacity);
   this->ColorNodes = std::move(color);
   this->ClampOpacity = clampOpacity;
   this->ClampColor = clampColor;
   this->UnitDistance = unitDistance;
 
-  this->Breakpoints.clear();
-  for (const Node& n : this->OpacityNodes)
-  {
-    this->Breakpoints.push_back(n.X);
-  }
-  for (const Node& n : this->ColorNodes)
-  {
-    this->Breakpoints.push_back(n.X);
-  }
-  for (size_t i = 1; i < this->OpacityNodes.size(); ++i)
-  {
-    const Node& a = this->OpacityNodes[i - 1];
-    const Node& b = this->OpacityNodes[i];
-    if ((a.Value.x - AVR_ALPHA_MAX) * (b.Value.x - AVR_ALPHA_MAX) < 0.0)
-    {
-      this->Breakpoints.push_back(
-        a.X + (AVR_ALPHA_MAX - a.Value.x) / (b.Value.x - a.Value.x) * (b.X - a.X));
-    }
-  }
-  std::sort(this->Breakpoints.begin(), this->Breakpoints.end());
-  this->Breakpoints.erase(
-    std::unique(this->Breakpoints.begin(), this->Breakpoints.end()), this->Breakpoints.end());
-  // Where the opacity is zero on both sides of a breakpoint the integrand is zero around it:
-  // such a breakpoint changes nothing and is dropped.
+  this->BuildPieces();
+  // Where the opacity is zero on both sides of a knot the integrand is zero around it: such a
+  // knot changes nothing, and is no breakpoint.
   std::vector<double> relevant;
-  for (size_t i = 0; i < this->Breakpoints.size(); ++i)
+  for (size_t i = 1; i < this->Pieces.size(); ++i)
   {
-    const double before = i > 0 ? this->Breakpoints[i - 1] : -Infinity;
-    const double after = i + 1 < this->Breakpoints.size() ? this->Breakpoints[i + 1] : Infinity;
-    if (this->MaxOpacity(before, after) > 0.0)
+    const double before = this->Pieces[i - 1].X, after =
+      i + 1 < this->Pieces.size() ? this->Pieces[i + 1].X : Infinity;
+    if (this->MaxOpacity(i > 1 ? before : -Infinity, after) > 0.0)
     {
-      relevant.push_back(this->Breakpoints[i]);
+      relevant.push_back(this->Pieces[i].X);
     }
   }
   this->Breakpoints = std::move(relevant);
-  this->BuildPieces();
   return true;
 }
 
@@ -291,24 +334,31 @@ void TransferFunction::BuildPieces()
   {
     knots.push_back(n.X);
   }
-  // Where the opacity crosses 0 or AVR_ALPHA_MAX its clamp bends it.
-  for (size_t i = 1; i < this->OpacityNodes.size(); ++i)
-  {
-    const Node& a = this->OpacityNodes[i - 1];
-    const Node& b = this->OpacityNodes[i];
-    for (double level : { 0.0, AVR_ALPHA_MAX })
+  // Where the opacity crosses 0 or AVR_ALPHA_MAX, or a colour channel 0 or 1, a clamp bends it.
+  auto crossings = [&knots](const std::vector<Node>& nodes, int values, double low, double high) {
+    for (size_t i = 1; i < nodes.size(); ++i)
     {
-      if ((a.Value.x - level) * (b.Value.x - level) < 0.0)
+      const Node& a = nodes[i - 1];
+      const Node& b = nodes[i];
+      for (int c = 0; c < values; ++c)
       {
-        knots.push_back(a.X + (level - a.Value.x) / (b.Value.x - a.Value.x) * (b.X - a.X));
+        for (double level : { low, high })
+        {
+          if ((a.Value[c] - level) * (b.Value[c] - level) < 0.0)
+          {
+            knots.push_back(a.X + (level - a.Value[c]) / (b.Value[c] - a.Value[c]) * (b.X - a.X));
+          }
+        }
       }
     }
-  }
+  };
+  crossings(this->OpacityNodes, 1, 0.0, AVR_ALPHA_MAX);
+  crossings(this->ColorNodes, 3, 0.0, 1.0);
   std::sort(knots.begin(), knots.end());
   knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
   const double u = this->UnitDistance;
   auto alpha = [this](double s) { return std::min(this->Opacity(s), AVR_ALPHA_MAX); };
-  auto color = [this](double s) { return Evaluate3(this->ColorNodes, this->ClampColor, s); };
+  auto color = [this](double s) { return this->Color(s); };
   auto tauOf = [u](double a) { return -std::log1p(-a) / u; };
   this->Pieces.clear();
   // The pieces are read at points within, never at a knot (which may be a jump). The one
@@ -516,7 +566,7 @@ glm::dvec3 TransferFunction::Color(double s) const
   {
     return glm::dvec3(0.0);
   }
-  return Evaluate3(this->ColorNodes, this->ClampColor, s);
+  return glm::clamp(Evaluate3(this->ColorNodes, this->ClampColor, s), 0.0, 1.0);
 }
 
 //------------------------------------------------------------------------------

@@ -87,10 +87,14 @@ public:
     glm::dvec3 Value; // opacity nodes use Value.x only
   };
 
-  /// Nodes must be sorted by X (ties allowed: a jump). With clamping off a function is zero
-  /// outside its nodes' range, as in VTK.
+  /// Nodes must be finite and sorted by X (ties allowed: a jump). With clamping off a function
+  /// is zero outside its nodes' range, as in VTK. The functions between the nodes are clamped
+  /// to [0, 1], as a framebuffer clamps what it is given: the opacity at AVR_ALPHA_MAX, each
+  /// colour channel where it leaves [0, 1], so that the premultiplied colour never exceeds
+  /// the opacity. GetWarning() says when nodes lay outside and were so clamped.
   bool Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color,
     bool clampColor, double unitDistance, std::string* error);
+  const std::string& GetWarning() const { return this->Warning; }
 
   double Opacity(double s) const;
   double Tau(double s) const; // 0 for NaN: non-finite data is transparent
@@ -182,6 +186,7 @@ private:
   std::vector<double> Breakpoints;
   std::vector<Piece> Pieces;
   std::vector<std::vector<double>> MaxTauTable;
+  std::string Warning;
 };
 
 /// A ray clipped to the volume: world point Origin + t * Direction (unit length) for t in

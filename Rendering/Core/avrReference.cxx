@@ -4,8 +4,11 @@
 // are linear in s between their breakpoints. Splitting the ray at cell faces and at the roots of
 // s(t) = breakpoint leaves pieces on which the integrand is analytic. Each piece is integrated
 // with Gauss-Legendre panels, bisected until a panel and its two halves agree to the piece's
-// share of the tolerance. Inside a panel T(x) comes from integrating the polynomial that
-// interpolates tau at the panel's own nodes, so the inner integral costs no extra samples.
+// share of the tolerance, and until the panel keeps the identity int tau T = 1 - exp(-int tau),
+// which fails where a panel is optically thick and both it and its halves miss the thin
+// layer in front that emits the light. Inside a panel T(x) comes from integrating the
+// polynomial that interpolates tau at the panel's own nodes, so the inner integral costs no
+// extra samples.
 // With nearest reconstruction the pieces are constant and the integral is exact.
 #include "avrIntegrator.h"
 
@@ -21,8 +24,14 @@ namespace avr
 namespace
 {
 constexpr int PanelOrder = 16;    // Gauss-Legendre nodes per panel: exact to degree 31
-constexpr int MaxPanelDepth = 40; // bisections of a piece before its panels are taken as they are
+// Bisections of a piece before its panels are taken as they are: down to 2^-50 of a piece, a
+// layer of optical depth 1 even where tau is 1e15 per cell.
+constexpr int MaxPanelDepth = 50;
 constexpr int BisectionSteps = 200;
+// What a panel's sums in double resolve, per unit transmittance: a panel within it is
+// accepted whatever the tolerance its depth leaves it (halved with each bisection, it falls
+// below round-off past a depth of about 30).
+constexpr double PanelRoundOff = 1e-15;
 // Pieces shorter than this fraction of the ray are dropped (faces met at one point).
 constexpr double PieceRoundOff = 1e-13;
 // The cubic of a cell is fitted to samples at these interior fractions of its piece, so that
@@ -185,16 +194,24 @@ std::vector<double> MonotoneEnds(const CellCubic& cubic, double v0, double v1)
 }
 
 // A panel's integrals per unit transmittance at its start: Tau = int tau, Light = int C tau
-// exp(-int_p^x tau) dx.
+// exp(-int_p^x tau) dx, and Absorbed = int tau exp(-int_p^x tau) dx, whose exact value is
+// 1 - exp(-Tau).
 struct Panel
 {
   double Tau;
   glm::dvec3 Light;
+  double Absorbed;
+  glm::dvec3 FrontColor; // C at the panel's first node
+
+  // How far the rule misses the identity of Absorbed.
+  double Defect() const { return std::abs(this->Absorbed + std::expm1(-this->Tau)); }
 };
 
 Panel Combine(const Panel& left, const Panel& right)
 {
-  return Panel{ left.Tau + right.Tau, left.Light + std::exp(-left.Tau) * right.Light };
+  const double through = std::exp(-left.Tau);
+  return Panel{ left.Tau + right.Tau, left.Light + through * right.Light,
+    left.Absorbed + through * right.Absorbed, left.FrontColor };
 }
 
 Panel IntegratePanel(const TransferFunction& transfer, const CellCubic& cubic, double p, double q,
@@ -211,7 +228,7 @@ Panel IntegratePanel(const TransferFunction& transfer, const CellCubic& cubic, d
     color[k] = transfer.Color(s);
   }
   evaluations += PanelOrder;
-  Panel panel{ 0.0, glm::dvec3(0.0) };
+  Panel panel{ 0.0, glm::dvec3(0.0), 0.0, color[0] };
   for (int k = 0; k < PanelOrder; ++k)
   {
     double cum = 0.0;
@@ -219,35 +236,60 @@ Panel IntegratePanel(const TransferFunction& transfer, const CellCubic& cubic, d
     {
       cum += rule.Cum[k][j] * tau[j];
     }
+    const double absorbed = rule.W[k] * tau[k] * std::exp(-len * std::max(cum, 0.0));
     panel.Tau += rule.W[k] * tau[k];
-    panel.Light += (rule.W[k] * tau[k] * std::exp(-len * std::max(cum, 0.0))) * color[k];
+    panel.Light += absorbed * color[k];
+    panel.Absorbed += absorbed;
   }
   panel.Tau *= len;
   panel.Light *= len;
+  panel.Absorbed *= len;
   return panel;
 }
 
-// Bisects [p, q] until coarse and fine agree to tolerance (in light reaching the eye, given
-// the transmittance Tp at p).
-Panel RefinePanel(const TransferFunction& transfer, const CellCubic& cubic, double p, double q,
-  const Panel& coarse, double Tp, double tolerance, int depth, RayResult& result)
+// A panel taken as it is, at the depth or step limit: where it still misses the identity of
+// Absorbed it is optically thick beyond resolving, and its light is what its front colour
+// emits.
+Panel Settled(Panel panel, double Tp, double tolerance)
 {
+  if (panel.Defect() * Tp > tolerance)
+  {
+    panel.Absorbed = -std::expm1(-panel.Tau);
+    panel.Light = panel.Absorbed * panel.FrontColor;
+  }
+  return panel;
+}
+
+// Bisects [p, q] until coarse and fine agree to tolerance, and fine keeps the identity of
+// Absorbed (in light reaching the eye, given the transmittance Tp at p).
+Panel RefinePanel(const TransferFunction& transfer, const CellCubic& cubic, double p, double q,
+  const Panel& coarse, double Tp, double tolerance, int depth, int maxSteps, RayResult& result)
+{
+  tolerance = std::max(tolerance, Tp * PanelRoundOff);
+  if (result.Steps >= maxSteps)
+  {
+    result.Truncated = true;
+    return Settled(coarse, Tp, tolerance);
+  }
+  ++result.Steps;
   const double m = 0.5 * (p + q);
   const Panel left = IntegratePanel(transfer, cubic, p, m, result.Evaluations);
   const Panel right = IntegratePanel(transfer, cubic, m, q, result.Evaluations);
   const Panel fine = Combine(left, right);
   const glm::dvec3 dl = glm::abs(fine.Light - coarse.Light);
-  const double error = Tp * std::max(std::abs(fine.Tau - coarse.Tau), std::max(dl.x, std::max(dl.y, dl.z)));
-  ++result.Steps;
+  const double error = Tp *
+    std::max(std::max(std::abs(fine.Tau - coarse.Tau), fine.Defect()),
+      std::max(dl.x, std::max(dl.y, dl.z)));
   if (error <= tolerance || depth >= MaxPanelDepth)
   {
     result.ErrorEstimate += error;
-    return fine;
+    return Settled(fine, Tp, tolerance);
   }
   ++result.Rejections;
-  const Panel l = RefinePanel(transfer, cubic, p, m, left, Tp, 0.5 * tolerance, depth + 1, result);
-  const Panel r = RefinePanel(
-    transfer, cubic, m, q, right, Tp * std::exp(-l.Tau), 0.5 * tolerance, depth + 1, result);
+  const Panel l =
+    RefinePanel(transfer, cubic, p, m, left, Tp, 0.5 * tolerance, depth + 1, maxSteps, result);
+  const Panel r = RefinePanel(transfer, cubic, m, q, right, Tp * std::exp(-l.Tau),
+    0.5 * tolerance, depth + 1, maxSteps, result);
   return Combine(l, r);
 }
 
@@ -338,7 +380,8 @@ RayResult IntegrateReference(const Scene& scene, const Ray& ray, const Settings&
       }
       const Panel coarse = IntegratePanel(transfer, cubic, p, q, result.Evaluations);
       const Panel piece =
-        RefinePanel(transfer, cubic, p, q, coarse, T, tolerancePerLength * (q - p), 0, result);
+        RefinePanel(transfer, cubic, p, q, coarse, T, tolerancePerLength * (q - p), 0,
+          settings.MaxStepsPerRay, result);
       color += T * piece.Light;
       T *= std::exp(-piece.Tau);
     }

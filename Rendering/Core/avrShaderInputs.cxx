@@ -113,6 +113,8 @@ ShaderTables MakeShaderTables(
   t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
   t.UnitDistance = unitDistance;
   t.VoxelSize = field.GetVoxelSize();
+  t.Origin = field.GetOrigin();
+  t.Spacing = field.GetSpacing();
   return t;
 }
 
@@ -130,18 +132,46 @@ std::string ShaderToleranceWarning(double tolerance)
 }
 
 //------------------------------------------------------------------------------
-std::vector<ShaderUniform> ShaderUniforms(const Settings& s, const ShaderTables& t)
+ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, double near,
+  double far, const glm::dmat4& dataToWorld)
+{
+  const glm::dmat4 toData = glm::inverse(dataToWorld);
+  auto point = [&toData](const glm::dvec3& p) {
+    const glm::dvec4 q = toData * glm::dvec4(p, 1.0);
+    return glm::dvec3(q) / q.w;
+  };
+  const glm::dvec3 direction = glm::normalize(focalPoint - position);
+  ShaderView view;
+  view.NearPoint = point(position + near * direction);
+  // A plane's normal maps by the transpose of the linear part of the inverse map.
+  view.Normal = glm::normalize(glm::transpose(glm::dmat3(dataToWorld)) * direction);
+  view.Depth = glm::dot(view.Normal, point(position + far * direction) - view.NearPoint);
+  return view;
+}
+
+//------------------------------------------------------------------------------
+std::vector<ShaderUniform> ShaderUniforms(
+  const Settings& s, const ShaderTables& t, const ShaderView& view)
 {
   auto f = [](const char* name, std::vector<float> values) {
     return ShaderUniform{ name, false, std::move(values) };
   };
+  // The near plane in index coordinates g (world = Origin + Spacing g): dot(normal, g) equals
+  // its first offset there, its second where VTK's offset plane may lie at most.
+  const glm::dvec3 normal = view.Normal * t.Spacing;
+  const double nearOffset = glm::dot(view.Normal, view.NearPoint - t.Origin);
+  const double vtkOffset =
+    ShaderNearSlack * std::max(ShaderNearOffsetShare * view.Depth, ShaderNearOffsetMinimum);
   return {
+    f("avr_nearNormal", { float(normal.x), float(normal.y), float(normal.z) }),
+    f("avr_nearOffsets", { float(nearOffset), float(nearOffset + vtkOffset) }),
     f("avr_tolerance", { static_cast<float>(std::max(s.Tolerance, ShaderMinTolerance)) }),
     f("avr_initialStep", { static_cast<float>(s.InitialStep) }),
     f("avr_minStep", { static_cast<float>(s.MinStep) }),
     f("avr_maxStep", { static_cast<float>(s.MaxStep) }),
     f("avr_riemannStep", { static_cast<float>(s.RiemannStep) }),
-    ShaderUniform{ "avr_maxStepsPerRay", true, { static_cast<float>(s.MaxStepsPerRay) } },
+    ShaderUniform{ "avr_maxStepsPerRay", true,
+      { static_cast<float>(std::min(s.MaxStepsPerRay, ShaderMaxStepsPerRay)) } },
     f("avr_dimensions", { float(t.Dimensions.x), float(t.Dimensions.y), float(t.Dimensions.z) }),
     f("avr_texelMap", { t.TexelMap[0], t.TexelMap[1] }),
     f("avr_unitDistance", { static_cast<float>(t.UnitDistance) }),

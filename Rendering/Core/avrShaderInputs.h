@@ -28,6 +28,10 @@ constexpr int ShaderPieceTexels = 9;
 /// evaluations (its estimates drown in round-off).
 constexpr double ShaderMinTolerance = 3e-4;
 
+/// The largest MaxStepsPerRay the shader takes (integer uniforms travel as floats here, exact
+/// up to 2^24): a larger one is lowered to it.
+constexpr int ShaderMaxStepsPerRay = 1 << 24;
+
 /// Empty where the shader integrates at \p tolerance, else what it does instead.
 std::string ShaderToleranceWarning(double tolerance);
 
@@ -73,7 +77,31 @@ struct ShaderTables
   float TexelMap[2] = { 0.0f, 0.0f };
   double UnitDistance = 1.0;
   double VoxelSize = 1.0;
+  glm::dvec3 Origin{ 0.0 };  // the field's first point, in data coordinates
+  glm::dvec3 Spacing{ 1.0 };
 };
+
+/// The camera's near plane in the volume's data coordinates, for where the shader's rays start.
+struct ShaderView
+{
+  glm::dvec3 NearPoint{ 0.0 };
+  glm::dvec3 Normal{ 0.0, 0.0, -1.0 }; // unit length, away from the camera
+  double Depth = 1.0;                  // from the near plane to the far plane
+};
+
+/// The view of a camera at \p position looking at \p focalPoint with the clipping range
+/// [near, far] (world coordinates), in the data coordinates of a volume placed by
+/// \p dataToWorld (vtkProp3D::GetMatrix).
+ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, double near,
+  double far, const glm::dmat4& dataToWorld);
+
+/// VTK starts the rays of a camera inside the volume beyond its near plane: it clips the box
+/// there, offset by 0.1% of the clipping range and at least 1,000 float epsilons (9.1 to
+/// 9.7). The shader starts a ray that begins within this many times that offset of the near
+/// plane at the near plane itself, as the CPU path's rays do.
+constexpr double ShaderNearOffsetShare = 1e-3;
+constexpr double ShaderNearOffsetMinimum = 1000.0 * 1.1920928955078125e-7;
+constexpr double ShaderNearSlack = 2.0;
 
 /// \p range is the data range VTK's tables span; \p texelUnit the value GL normalises an
 /// integer texel by (one of the two above for 8-bit data, 0 for other types).
@@ -90,7 +118,8 @@ struct ShaderUniform
 
 /// The values of the shader's uniforms but the block sampler's unit and the compiled mapper's
 /// frame token, for \p settings in world lengths.
-std::vector<ShaderUniform> ShaderUniforms(const Settings& settings, const ShaderTables& tables);
+std::vector<ShaderUniform> ShaderUniforms(
+  const Settings& settings, const ShaderTables& tables, const ShaderView& view);
 } // namespace avr
 
 #endif

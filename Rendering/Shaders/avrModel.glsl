@@ -35,6 +35,10 @@ uniform vec3 avr_dimensions;   // points per axis
 // texel k / 255 as k / 256 (0.4% of the range off); other types are right to 1e-5.
 uniform vec2 avr_texelMap;
 uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset length
+// The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x
+// on it, .y on the farthest plane VTK may start the rays of a camera inside the volume at.
+uniform vec3 avr_nearNormal;
+uniform vec2 avr_nearOffsets;
 // Min-max grid: per block of AVR_BLOCK_CELLS^3 cells, the scalar range, the bound on |grad s|
 // along a unit dataset length (AVR_NO_SLOPE_BOUND if none), and its kind (AVR_BLOCK_*).
 uniform sampler3D avr_blocks;
@@ -88,6 +92,18 @@ bool avrMakeRay(out avrRay ray)
   float t0 = dot(g_rayOrigin - g_rayJitter - ip_textureCoords.xyz, texPerLength) / lengthSquared;
   float t1 = dot(g_rayTermination - ip_textureCoords.xyz, texPerLength) / lengthSquared;
   t0 = max(t0, 0.0);
+  // A camera inside the volume: VTK starts its rays a little beyond the near plane, where it
+  // clips the box; they start at the near plane, as the CPU path's do.
+  float towards = dot(avr_nearNormal, ray.IndexDirection);
+  if (towards > 0.0)
+  {
+    float atOrigin = dot(avr_nearNormal, ray.IndexOrigin);
+    float tNear = (avr_nearOffsets.x - atOrigin) / towards;
+    if (t0 > tNear && t0 <= (avr_nearOffsets.y - atOrigin) / towards)
+    {
+      t0 = tNear;
+    }
+  }
   for (int k = 0; k < 3; ++k)
   {
     float d = ray.IndexDirection[k];

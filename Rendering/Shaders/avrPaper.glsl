@@ -122,11 +122,12 @@ void avrTransmittanceAtNodes(avrRay ray, float a, float h, avrStepNodes n, float
 }
 
 // The outer integral of C tau T over the inner step [a, a + H], with T(a) = Ta, in sub-steps
-// of its own adaptive size hOut and tolerance slope * hOut. The inner step's nodes serve its
-// first sub-step when that covers the whole inner step.
+// of its own adaptive size hOut and tolerance slope * hOut, added to color; brightest gets the
+// largest colour of their nodes. The inner step's nodes serve its first sub-step when that
+// covers the whole inner step.
 void avrOuterIntegral(avrRay ray, float slope, float roundOff, float a, float H, float Ta,
   avrStepNodes inner, inout float hOut, inout int outerSuccesses, inout vec3 color,
-  inout avrRayResult result)
+  inout vec3 brightest, inout avrRayResult result)
 {
   float b = a + H;
   // A step at h_min passes; the margin is the one the step ends snap with.
@@ -169,6 +170,8 @@ void avrOuterIntegral(avrRay ray, float slope, float roundOff, float a, float H,
       continue;
     }
     color += avrRichardson(D, S);
+    brightest = max(brightest, max(max(max(n.Node[0].Color, n.Node[1].Color),
+      max(n.Node[2].Color, n.Node[3].Color)), n.Node[4].Color));
     result.ErrorEstimate += E;
     Tx = T[4];
     x += g;
@@ -194,6 +197,7 @@ avrRayResult avrIntegratePaper(avrRay ray)
   vec3 color = vec3(0.0);
   float hInner = min(avr_initialStep, L);
   float hOuter = hInner;
+  vec3 brightest = vec3(0.0); // the largest colour of the outer steps' nodes
   int innerSuccesses = 1; // as the slides: the first success already doubles
   int outerSuccesses = 1;
   avrStepNodes n;
@@ -232,7 +236,8 @@ avrRayResult avrIntegratePaper(avrRay ray)
       hOuter = h;
       outerSuccesses = 1;
 #endif
-      avrOuterIntegral(ray, slope, roundOff, t, h, T, n, hOuter, outerSuccesses, color, result);
+      avrOuterIntegral(ray, slope, roundOff, t, h, T, n, hOuter, outerSuccesses, color,
+        brightest, result);
     }
     T *= exp(-innerIntegral);
     t += h;
@@ -246,7 +251,9 @@ avrRayResult avrIntegratePaper(avrRay ray)
     // all of a shader's loops together): report it as a truncated ray.
     result.Truncated = result.Truncated || T >= stopT;
   }
-  result.Rgba = vec4(color, 1.0 - T);
+  // No more light than the ray absorbs in its brightest colour: where tau h >> 1 the outer
+  // rule overshoots that by orders of magnitude (elsewhere this is the scheme as published).
+  result.Rgba = vec4(min(color, (1.0 - T) * brightest), 1.0 - T);
   return result;
 }
 

@@ -1,7 +1,8 @@
 // Unit tests of the VTK-free numerical core: closed forms, convergence orders, the reference's
 // own accuracy, and the hard cases along single rays.
 //
-//   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases
+//   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases | hostile
+#include "avrConstants.h"
 #include "avrIntegrator.h"
 #include "avrMarschnerLobb.h"
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -408,6 +410,127 @@ void HardCases()
     Check(cut.Truncated && cut.Steps == 50, "MaxStepsPerRay = 50 cuts the ray at 50 steps", cut.Steps, 50);
   }
 }
+
+//------------------------------------------------------------------------------
+// Hostile input: the premultiplied invariant over optical thickness from 1e-6 to 1e6 per voxel
+// against the closed form, transfer functions outside [0, 1] or not finite, settings that
+// could not finish.
+void Hostile()
+{
+  const glm::ivec3 dims(8, 8, 8);
+  const glm::dvec3 o(-3.0, -2.0, -4.0), d(1.0, 0.7, 0.9);
+  const glm::dvec3 color(0.9, 0.5, 0.1);
+  const Volume flat = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3&) { return 0.5; });
+  struct Variant
+  {
+    const char* Name;
+    Method M;
+    ErrorControl C;
+    double Bound;
+  };
+  const Settings defaults;
+  // Riemann is exact on constant pieces: its error is the light that early termination leaves.
+  const Variant variants[] = { { "Riemann", Method::Riemann, ErrorControl::Budget,
+                                 AVR_TERMINATION_FRACTION * defaults.Tolerance },
+    { "coupled budget", Method::Coupled, ErrorControl::Budget, defaults.Tolerance },
+    { "decoupled budget", Method::Decoupled, ErrorControl::Budget, defaults.Tolerance },
+    { "coupled paper", Method::Coupled, ErrorControl::Paper, defaults.Tolerance },
+    { "decoupled paper", Method::Decoupled, ErrorControl::Paper, defaults.Tolerance },
+    { "reference", Method::Reference, ErrorControl::Budget, defaults.ReferenceTolerance } };
+  for (const Variant& v : variants)
+  {
+    double worst = 0.0;
+    int broken = 0; // rays that break 0 <= rgb <= alpha <= 1 or are not finite
+    for (int k = -6; k <= 6; ++k)
+    {
+      const double alpha = 0.5, depthPerVoxel = std::pow(10.0, k);
+      const TransferFunction t = MakeTransfer({ { 0.0, alpha }, { 1.0, alpha } },
+        { { 0.0, color }, { 1.0, color } }, -std::log1p(-alpha) / depthPerVoxel);
+      Ray ray;
+      MakeRay(flat, o, d, ray);
+      const double absorbed = -std::expm1(-depthPerVoxel * ray.Length());
+      const glm::dvec4 truth(color * absorbed, absorbed);
+      const RayResult r = Integrate(flat, t, o, d, With(v.M, v.C));
+      const glm::dvec4 c = r.Rgba;
+      const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+      broken += finite && glm::all(glm::greaterThanEqual(glm::dvec3(c), glm::dvec3(0.0))) &&
+          glm::all(glm::lessThanEqual(glm::dvec3(c), glm::dvec3(c.w))) && c.w <= 1.0 ? 0 : 1;
+      worst = std::max(worst, finite ? MaxChannelError(c, truth) : 1.0);
+    }
+    char what[120];
+    std::snprintf(what, sizeof(what), "tau h 1e-6 .. 1e6, %s: rays off 0 <= rgb <= a <= 1", v.Name);
+    Check(broken == 0, what, broken, 0);
+    std::snprintf(what, sizeof(what), "tau h 1e-6 .. 1e6, %s: error against the closed form", v.Name);
+    Check(worst <= v.Bound, what, worst, v.Bound);
+  }
+
+  // Colour nodes outside [0, 1]: each channel clamped between the nodes, as the same function
+  // with its bends written out as nodes (red 2 - 3 s, blue -1 + 4 s on the ramp s = x / 7).
+  {
+    const Volume ramp = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 7.0; });
+    const std::vector<std::pair<double, double>> opacity = { { 0.0, 0.0 }, { 1.0, 0.5 } };
+    const TransferFunction wild = MakeTransfer(opacity, { { 0.0, { 2.0, 0.5, -1.0 } }, { 1.0, { -1.0, 0.5, 3.0 } } });
+    std::vector<std::pair<double, glm::dvec3>> written;
+    for (double x : { 0.0, 0.25, 1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0 })
+    {
+      written.push_back({ x, glm::clamp(glm::dvec3(2.0 - 3.0 * x, 0.5, -1.0 + 4.0 * x), 0.0, 1.0) });
+    }
+    const TransferFunction tame = MakeTransfer(opacity, written);
+    Check(!wild.GetWarning().empty(), "colours outside [0, 1]: a warning says they are clamped", 1, 1);
+    Check(tame.GetWarning().empty(), "colours inside [0, 1]: no warning", 0, 0);
+    double worst = 0.0;
+    for (const Variant& v : variants)
+    {
+      for (double y : { 1.0, 3.5, 6.0 })
+      {
+        const glm::dvec3 from(-2.0, y, -3.0), dir(1.0, 0.1, 1.0);
+        const glm::dvec4 a = Integrate(ramp, wild, from, dir, With(v.M, v.C)).Rgba;
+        const glm::dvec4 b = Integrate(ramp, tame, from, dir, With(v.M, v.C)).Rgba;
+        worst = std::max(worst, MaxChannelError(a, b) + (glm::any(glm::greaterThan(glm::dvec3(a), glm::dvec3(a.w))) ? 1.0 : 0.0));
+      }
+    }
+    Check(worst <= 1e-9, "colours outside [0, 1]: as the clamped function written out", worst, 1e-9);
+  }
+
+  // Non-finite nodes are refused, naming the node.
+  {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    TransferFunction t;
+    std::string error;
+    const bool opacityRefused = !t.Set({ { 0.0, glm::dvec3(0.0) }, { nan, glm::dvec3(0.3) } }, true,
+      { { 0.0, color } }, true, 1.0, &error);
+    Check(opacityRefused && error.find("opacity function's node 1") != std::string::npos,
+      "a NaN opacity position is refused, naming node 1", opacityRefused, 1);
+    error.clear();
+    const bool colorRefused = !t.Set({ { 0.0, glm::dvec3(0.3) } }, true,
+      { { 0.0, color }, { 1.0, glm::dvec3(0.0, std::numeric_limits<double>::infinity(), 0.0) } }, true, 1.0, &error);
+    Check(colorRefused && error.find("colour transfer function's node 1") != std::string::npos,
+      "an infinite colour is refused, naming node 1", colorRefused, 1);
+  }
+
+  // Settings that could not finish or mean nothing are refused, by name.
+  {
+    Settings s;
+    s.Tolerance = 1.0;
+    Check(Validate(s).find("Tolerance must be below 1") != std::string::npos, "Tolerance 1 is refused", 1, 1);
+    s = Settings();
+    s.ReferenceTolerance = 0.1 * MinReferenceTolerance;
+    Check(Validate(s).find("ReferenceTolerance must be at least") != std::string::npos,
+      "ReferenceTolerance below what double resolves is refused", s.ReferenceTolerance, MinReferenceTolerance);
+    s = Settings();
+    s.IntegrationMethod = static_cast<Method>(42);
+    Check(Validate(s).find("IntegrationMethod must be one of") != std::string::npos, "IntegrationMethod 42 is refused", 42, 3);
+  }
+
+  // The reference stops at MaxStepsPerRay, and says so.
+  {
+    const TransferFunction t = MakeTransfer({ { 0.0, 0.5 }, { 1.0, 0.5 } }, { { 0.0, color }, { 1.0, color } }, 1e-12);
+    Settings s = With(Method::Reference);
+    s.MaxStepsPerRay = 20;
+    const RayResult r = Integrate(flat, t, o, d, s);
+    Check(r.Truncated && r.Steps == s.MaxStepsPerRay, "the reference stops at MaxStepsPerRay = 20 (steps)", r.Steps, 20);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -421,9 +544,11 @@ int main(int argc, char* argv[])
     Reference();
   else if (which == "hard-cases")
     HardCases();
+  else if (which == "hostile")
+    Hostile();
   else
   {
-    std::fprintf(stderr, "usage: %s closed-forms|convergence|reference|hard-cases\n", argv[0]);
+    std::fprintf(stderr, "usage: %s closed-forms|convergence|reference|hard-cases|hostile\n", argv[0]);
     return 2;
   }
   std::printf("%d failed\n", Failures);

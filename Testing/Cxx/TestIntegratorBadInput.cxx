@@ -124,7 +124,7 @@ int TestIntegratorBadInput(int, char*[])
   expectError("negative step", "MinStep must be positive", [&]() { integrator->SetMinStep(-0.1); });
   expectError("h_min > h_max", "MinStep (3) exceeds MaxStep (2)", [&]() { integrator->SetMinStep(3.0); });
   expectError("h0 outside [h_min, h_max]", "InitialStep (5) lies outside", [&]() { integrator->SetInitialStep(5.0); });
-  expectError("output size 0", "output size must be at least 1 x 1", [&]() { integrator->SetOutputSize(0, 16); });
+  expectError("output size 0", "image must be at least 1 x 1", [&]() { integrator->SetOutputSize(0, 16); });
   expectError("no camera", "No camera", [&]() { integrator->SetCamera(nullptr); });
 
   // Per ray: a zero direction is an error (-1), a ray that misses is zeros, not an error.

@@ -8,6 +8,12 @@ foreach (test IN ITEMS TestAdaptiveVolumeMapper TestIntegratorAPI)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 endforeach ()
 
+# A short run of the random scenes (Testing/run-random-scenes.sh runs a thousand).
+add_test(NAME AdaptiveVolumePython-TestRandomScenes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --scenes 40)
+set_tests_properties(AdaptiveVolumePython-TestRandomScenes PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
+
 # The Python examples run as documented (on VTK from PyPI too: run-pypi-tests.sh).
 add_test(NAME AdaptiveVolumePython-ExampleRenderVolume
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py"

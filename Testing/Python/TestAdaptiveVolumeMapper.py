@@ -10,7 +10,10 @@ into. Arguments: the baseline directory and a temporary directory.
 """
 import gc
 import os
+import signal
 import sys
+import threading
+import time
 import unittest
 
 import numpy as np
@@ -363,6 +366,44 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
             self.assertLess(np.abs(rgba - expected).max(), 1e-6, method)
         with self.assertRaises(ValueError):
             adaptivevolume.integrate_image(image, prop, camera, 16, 16, MinStep=5.0)
+
+    def test_9_cpu_hostile_input(self):
+        """The CPU path refuses what it cannot integrate by name, in both variants, honours
+        Ctrl-C, and the next valid call works."""
+        image = adaptivevolume.marschner_lobb(32)
+        prop = vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        adaptivevolume.apply_preset("MarschnerLobbSpike", prop)
+        camera = vtkCamera()
+        camera.SetFocalPoint(15.5, 15.5, 15.5)
+        camera.SetPosition(80.0, 60.0, 100.0)
+        camera.SetClippingRange(1.0, 300.0)
+        refused = {"Tolerence": 1e-3, "Tolerance": True, "MinStep": "x",
+                   "IntegrationMethod": 42, "ErrorControl": 9, "ReferenceTolerance": 1e-15}
+        for name, value in refused.items():
+            with self.assertRaises(ValueError) as raised:
+                adaptivevolume.integrate_image(image, prop, camera, 4, 4, **{name: value})
+            self.assertIn(name, str(raised.exception))
+        with self.assertRaises(ValueError) as raised:
+            adaptivevolume.integrate_image(image, prop, camera, 4, 0)
+        self.assertIn("at least 1 x 1", str(raised.exception))
+        parallel = vtkCamera()
+        parallel.DeepCopy(camera)
+        parallel.SetViewUp(*np.subtract(camera.GetPosition(), camera.GetFocalPoint()))
+        with self.assertRaises(ValueError) as raised:
+            adaptivevolume.integrate_image(image, prop, parallel, 4, 4)
+        self.assertIn("view up", str(raised.exception))
+        # Ctrl-C half a second into a call of a minute or more: interrupted within seconds.
+        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+        timer.start()
+        start = time.time()
+        with self.assertRaises(KeyboardInterrupt):
+            adaptivevolume.integrate_image(image, prop, camera, 256, 256, IntegrationMethod=0,
+                                           RiemannStep=0.001)
+        self.assertLess(time.time() - start, 5.0)
+        rgba, evaluations, _ = adaptivevolume.integrate_image(image, prop, camera, 8, 8,
+                                                              threads=1)
+        self.assertTrue(np.isfinite(rgba).all() and evaluations.sum() > 0)
 
 
 if __name__ == "__main__":

@@ -44,6 +44,8 @@ for version in $versions; do
   (cd "$temporary" && "${osmesa[@]}" "$root/Examples/Python/five_lines.py" &&
     "${osmesa[@]}" "$root/Examples/Python/render_volume.py" head.png)
   test -s "$temporary/volume.png" && test -s "$temporary/head.png"
+  echo "-- random scenes on vtk $version (OSMesa)"
+  "${osmesa[@]}" "$root/Testing/Python/TestRandomScenes.py" --scenes 12 --seed "${version//./}"
   echo "-- the benchmark's quick mode on vtk $version (OSMesa)"
   (cd "$temporary" && "${osmesa[@]}" "$root/Testing/Benchmarks/TestBenchmarkQuick.py" \
     "$temporary/benchmark-$version")
