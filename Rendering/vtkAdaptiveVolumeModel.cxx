@@ -8,13 +8,41 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSetGet.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
+#include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace
 {
+// The core's name for a C++ scalar type.
+template <class T>
+avr::ScalarType ScalarTypeOf()
+{
+  if constexpr (std::is_floating_point_v<T>)
+  {
+    return sizeof(T) == 4 ? avr::ScalarType::Float32 : avr::ScalarType::Float64;
+  }
+  else
+  {
+    constexpr bool s = std::is_signed_v<T>;
+    switch (sizeof(T))
+    {
+      case 1:
+        return s ? avr::ScalarType::Int8 : avr::ScalarType::UInt8;
+      case 2:
+        return s ? avr::ScalarType::Int16 : avr::ScalarType::UInt16;
+      case 4:
+        return s ? avr::ScalarType::Int32 : avr::ScalarType::UInt32;
+      default:
+        return s ? avr::ScalarType::Int64 : avr::ScalarType::UInt64;
+    }
+  }
+}
+
 // Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
 // the linear default), which this model joins linearly.
 bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
@@ -80,11 +108,32 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkO
       << "Oriented image data (a direction matrix other than identity) is not supported.");
     return false;
   }
-  const vtkIdType count = scalars->GetNumberOfTuples();
-  std::vector<double> values(static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
+  // The model reads the scalars where they are, holding the array; one in another layout
+  // (which would have no pointer to its values) is read into doubles once.
+  avr::ScalarArray values;
+  if (scalars->HasStandardMemoryLayout())
   {
-    values[i] = scalars->GetTuple1(i);
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(values.Type = ScalarTypeOf<VTK_TT>());
+      default:
+        vtkErrorWithObjectMacro(reporter, << "The input scalars have a type this model cannot "
+                                             "read: " << scalars->GetDataTypeAsString() << ".");
+        return false;
+    }
+    values.Data = scalars->GetVoidPointer(0);
+    values.Owner = std::shared_ptr<const void>(
+      values.Data, [array = vtkSmartPointer<vtkDataArray>(scalars)](const void*) {});
+  }
+  else
+  {
+    auto copy =
+      std::make_shared<std::vector<double>>(static_cast<size_t>(scalars->GetNumberOfTuples()));
+    for (size_t i = 0; i < copy->size(); ++i)
+    {
+      (*copy)[i] = scalars->GetTuple1(static_cast<vtkIdType>(i));
+    }
+    values = avr::ScalarArray{ copy->data(), avr::ScalarType::Float64, copy };
   }
   int extent[6];
   input->GetExtent(extent);

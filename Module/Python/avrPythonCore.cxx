@@ -40,17 +40,55 @@ glm::dvec3 Vec3(const std::vector<double>& v, const char* what)
   return { v[0], v[1], v[2] };
 }
 
-// Scalars in VTK's point order (x fastest), as numpy's (nz, ny, nx).
-avr::Volume MakeVolume(Doubles scalars, const std::vector<double>& origin,
+// The core's name for a numpy dtype it reads in place, if it has one.
+bool ScalarTypeOf(const py::dtype& dtype, avr::ScalarType& type)
+{
+  const char kind = dtype.kind();
+  const py::ssize_t size = dtype.itemsize();
+  const avr::ScalarType ints[4][2] = { { avr::ScalarType::Int8, avr::ScalarType::UInt8 },
+    { avr::ScalarType::Int16, avr::ScalarType::UInt16 },
+    { avr::ScalarType::Int32, avr::ScalarType::UInt32 },
+    { avr::ScalarType::Int64, avr::ScalarType::UInt64 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    if ((kind == 'i' || kind == 'u') && size == (1 << k))
+    {
+      type = ints[k][kind == 'u' ? 1 : 0];
+      return true;
+    }
+  }
+  if (kind == 'f' && (size == 4 || size == 8))
+  {
+    type = size == 4 ? avr::ScalarType::Float32 : avr::ScalarType::Float64;
+    return true;
+  }
+  return false;
+}
+
+// Scalars in VTK's point order (x fastest), as numpy's (nz, ny, nx). A C-contiguous array of
+// a type the core reads is read in place, and held; any other is copied into doubles once.
+avr::Volume MakeVolume(py::array scalars, const std::vector<double>& origin,
   const std::vector<double>& spacing, bool nearest)
 {
   if (scalars.ndim() != 3)
   {
     throw std::invalid_argument("scalars must be a 3D array (nz, ny, nx)");
   }
+  avr::ScalarArray values;
+  if (!(scalars.flags() & py::array::c_style) || !ScalarTypeOf(scalars.dtype(), values.Type))
+  {
+    scalars = Doubles::ensure(scalars);
+    values.Type = avr::ScalarType::Float64;
+  }
+  values.Data = scalars.data();
+  // The array is released with the GIL, whichever thread lets the volume go.
+  PyObject* held = scalars.inc_ref().ptr();
+  values.Owner = std::shared_ptr<const void>(values.Data, [held](const void*) {
+    py::gil_scoped_acquire acquire;
+    Py_DECREF(held);
+  });
   const glm::ivec3 dims(static_cast<int>(scalars.shape(2)), static_cast<int>(scalars.shape(1)),
     static_cast<int>(scalars.shape(0)));
-  std::vector<double> values(scalars.data(), scalars.data() + scalars.size());
   avr::Volume volume;
   std::string error;
   if (!volume.Set(dims, Vec3(origin, "origin"), Vec3(spacing, "spacing"), std::move(values),
@@ -151,7 +189,8 @@ struct SettingsFields
       int overflow = 0;
       const long long v =
         PyLong_AsLongLongAndOverflow(py::int_(value.attr("__index__")()).ptr(), &overflow);
-      if (overflow != 0 || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      if (overflow != 0 || v < std::numeric_limits<int>::min() ||
+        v > std::numeric_limits<int>::max())
       {
         throw std::invalid_argument(
           name + " is out of range (got " + std::string(py::repr(value)) + ")");
@@ -229,7 +268,7 @@ py::tuple IntegrateImage(const ImageScene& image, Doubles ndcToWorld, int width,
     throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
   }
   const avr::Settings s = MakeSettings(settings, image.Field.GetVoxelSize());
-  const std::string invalid = avr::Validate(s);
+  const std::string invalid = avr::Validate(MakeSettings(settings, 1.0));
   if (!invalid.empty())
   {
     throw std::invalid_argument("Invalid settings: " + invalid);
@@ -333,7 +372,7 @@ PYBIND11_MODULE(_core, m)
   py::class_<ImageScene>(m, "ImageScene",
     "A volume (scalars (nz, ny, nx) in VTK's point order) and its piecewise-linear transfer "
     "functions (opacity rows (x, alpha), colour rows (x, r, g, b)) in the core's form.")
-    .def(py::init([](Doubles scalars, const std::vector<double>& origin,
+    .def(py::init([](py::array scalars, const std::vector<double>& origin,
                     const std::vector<double>& spacing, bool nearest, Doubles opacity,
                     bool clampOpacity, Doubles color, bool clampColor, double unitDistance) {
       return ImageScene(MakeVolume(scalars, origin, spacing, nearest),
@@ -349,8 +388,8 @@ PYBIND11_MODULE(_core, m)
       py::arg("height"), py::arg("settings"), py::arg("threads") = 0,
       "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
       "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated "
-      "rays). threads: how many to use (0: one per core the process may run on). Ctrl-C "
-      "interrupts it.");
+      "rays). threads: how many to use (0: one per core the process may run "
+      "on). Ctrl-C interrupts it.");
 
   py::class_<ShaderScene>(m, "ShaderScene",
     "The block grid, transfer-function pieces and texel mapping the GLSL integrator reads.")

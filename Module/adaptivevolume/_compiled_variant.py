@@ -55,7 +55,8 @@ class ImageIntegrator:
             raise ValueError("unknown settings: %s" % ", ".join(sorted(unknown)))
         for name, value in settings.items():
             integer = isinstance(_DEFAULTS[name], int)
-            if isinstance(value, bool) or not hasattr(value, "__index__" if integer else "__float__"):
+            number = hasattr(value, "__index__" if integer else "__float__")
+            if isinstance(value, bool) or not number:
                 raise ValueError("%s must be %s (got %r)" % (name, "an integer" if integer
                                                             else "a number", value))
         integrator = self.integrator

@@ -14,8 +14,9 @@ TEXEL_UNITS = {np.dtype(np.uint8): _core.UNSIGNED_BYTE_TEXEL_UNIT,
 
 
 def read_field(image):
-    """(scalars (nz, ny, nx) float64, origin, spacing, range, texel unit) of a vtkImageData;
-    raises ValueError with the compiled module's messages on what it cannot integrate."""
+    """(scalars (nz, ny, nx) in their own type, origin, spacing, range, texel unit) of a
+    vtkImageData; raises ValueError with the compiled module's messages on what it cannot
+    integrate."""
     scalars = image.GetPointData().GetScalars()
     dims = image.GetDimensions()
     if image.GetNumberOfPoints() == 0 or min(dims) < 1:
@@ -30,7 +31,7 @@ def read_field(image):
         raise ValueError("Oriented image data (a direction matrix other than identity) is not "
                          "supported.")
     raw = vtk_to_numpy(scalars)
-    values = raw.astype(np.float64).reshape(dims[2], dims[1], dims[0])
+    values = raw.reshape(dims[2], dims[1], dims[0])  # a view: the core reads it in place
     extent, origin, spacing = image.GetExtent(), image.GetOrigin(), image.GetSpacing()
     start = [origin[k] + extent[2 * k] * spacing[k] for k in range(3)]
     return (values, start, list(spacing), list(scalars.GetRange(0)),

@@ -219,7 +219,8 @@ bool onsetKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHin
 // which the linear run between them does not see, the answer is infinity (the step is
 // halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
 // far as the step's samples vary (\p variation), and the tau it may reach there counts
-// whether it lies beyond the knot or past a knot the samples straddle.
+// whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
+// may fall as well as rise: the samples' tau is what may then go missing.
 double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double variation,
   const TransferFunction::Point& u, const TransferFunction::Point& v)
 {
@@ -253,13 +254,22 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
     {
       return Infinity;
     }
-    if (sharpKnotIn(scene, lo, low.Scalar, low.Piece, low.Piece))
+    const bool under = sharpKnotIn(scene, lo, low.Scalar, low.Piece, low.Piece);
+    const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, high.Piece);
+    if (under)
     {
       beyond(lo, low.Scalar, low.Piece);
     }
-    if (sharpKnotIn(scene, high.Scalar, hi, high.Piece, high.Piece))
+    if (over)
     {
       beyond(high.Scalar, hi, high.Piece);
+    }
+    // Across such a knot tau may also fall, to nothing: what the samples' tau would absorb
+    // of the light from behind may get through (measured: an alpha = 1 band whose far edge
+    // s reached between samples inside it, 0.006 over epsilon = 0.005).
+    if (under || over)
+    {
+      hidden = std::max(hidden, seen);
     }
   }
   const double below = std::max(lo, low.Scalar - variation);

@@ -278,6 +278,15 @@ std::string Validate(const Settings& s)
     {
       why << "MinStep (" << s.MinStep << ") exceeds MaxStep (" << s.MaxStep << "). ";
     }
+    else if (s.Control == ErrorControl::Budget && s.IntegrationMethod != Method::Riemann &&
+      s.IntegrationMethod != Method::Reference && s.MinStep >= 2.0 * AVR_SAMPLE_CELLS)
+    {
+      // Steps are sampled at most AVR_SAMPLE_CELLS cells apart: with h_min there, every step
+      // is at the floor, which passes whatever it costs.
+      why << "MinStep (" << s.MinStep << ") must be below " << 2.0 * AVR_SAMPLE_CELLS
+          << " voxels under the budget control, the longest step it takes along the finest "
+             "axis: at or above it no step is refined. ";
+    }
     else if (s.InitialStep < s.MinStep || s.InitialStep > s.MaxStep)
     {
       why << "InitialStep (" << s.InitialStep << ") lies outside [MinStep, MaxStep] = ["

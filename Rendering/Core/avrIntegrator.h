@@ -64,7 +64,8 @@ Settings InWorldLengths(Settings voxelUnits, double voxel);
 /// sums in double and no closer, so that below it their refinement could not stop.
 constexpr double MinReferenceTolerance = 1e-12;
 
-/// Empty when the settings are usable, else what is wrong with them.
+/// Empty when the settings (lengths in voxel units, as the VTK classes take them) are usable,
+/// else what is wrong with them.
 std::string Validate(const Settings& settings);
 
 struct RayResult

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace avr
 {
@@ -15,7 +17,8 @@ constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double NotANumber = std::numeric_limits<double>::quiet_NaN();
 
 // Empty if every node of the function is finite, else which one is not.
-std::string NonFiniteNode(const std::vector<TransferFunction::Node>& nodes, int values, const char* what)
+std::string NonFiniteNode(
+  const std::vector<TransferFunction::Node>& nodes, int values, const char* what)
 {
   for (size_t i = 0; i < nodes.size(); ++i)
   {
@@ -57,19 +60,81 @@ bool OutsideUnit(const std::vector<TransferFunction::Node>& nodes, int values)
 }
 } // namespace
 
+namespace
+{
+// A scalar as the model reads it: non-finite values are NaN.
+template <class T>
+double ValueOf(T v)
+{
+  if constexpr (std::is_floating_point_v<T>)
+  {
+    return std::isfinite(v) ? static_cast<double>(v) : NotANumber;
+  }
+  else
+  {
+    return static_cast<double>(v);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+template <class F>
+decltype(auto) Volume::WithScalars(F&& f) const
+{
+  const void* d = this->Scalars.Data;
+  switch (this->Scalars.Type)
+  {
+    case ScalarType::Int8:
+      return f(static_cast<const std::int8_t*>(d));
+    case ScalarType::UInt8:
+      return f(static_cast<const std::uint8_t*>(d));
+    case ScalarType::Int16:
+      return f(static_cast<const std::int16_t*>(d));
+    case ScalarType::UInt16:
+      return f(static_cast<const std::uint16_t*>(d));
+    case ScalarType::Int32:
+      return f(static_cast<const std::int32_t*>(d));
+    case ScalarType::UInt32:
+      return f(static_cast<const std::uint32_t*>(d));
+    case ScalarType::Int64:
+      return f(static_cast<const std::int64_t*>(d));
+    case ScalarType::UInt64:
+      return f(static_cast<const std::uint64_t*>(d));
+    case ScalarType::Float32:
+      return f(static_cast<const float*>(d));
+    case ScalarType::Float64:
+    default:
+      return f(static_cast<const double*>(d));
+  }
+}
+
 //------------------------------------------------------------------------------
 bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
   std::vector<double> scalars, bool nearest, std::string* error)
+{
+  const glm::ivec3 counted = glm::max(dims, glm::ivec3(0));
+  if (scalars.size() != static_cast<size_t>(counted.x) * counted.y * counted.z)
+  {
+    *error = "the number of scalars does not match the grid";
+    return false;
+  }
+  auto owned = std::make_shared<std::vector<double>>(std::move(scalars));
+  return this->Set(dims, origin, spacing, ScalarArray{ owned->data(), ScalarType::Float64, owned },
+    nearest, error);
+}
+
+//------------------------------------------------------------------------------
+bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
+  ScalarArray scalars, bool nearest, std::string* error)
 {
   if (dims.x < 1 || dims.y < 1 || dims.z < 1)
   {
     *error = "the grid has an empty extent";
     return false;
   }
-  const size_t count = static_cast<size_t>(dims.x) * dims.y * dims.z;
-  if (scalars.size() != count)
+  if (!scalars.Data)
   {
-    *error = "the number of scalars does not match the grid";
+    *error = "the grid has no scalars";
     return false;
   }
   for (int k = 0; k < 3; ++k)
@@ -85,13 +150,6 @@ bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dv
   this->Spacing = spacing;
   this->Nearest = nearest;
   this->Scalars = std::move(scalars);
-  for (double& v : this->Scalars)
-  {
-    if (!std::isfinite(v))
-    {
-      v = NotANumber;
-    }
-  }
   for (int k = 0; k < 3; ++k)
   {
     if (dims[k] > 1)
@@ -105,7 +163,7 @@ bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dv
       this->BoundsMax[k] = origin[k] + 0.5 * spacing[k];
     }
   }
-  this->BuildBlocks();
+  this->WithScalars([this](const auto* values) { this->BuildBlocksIn(values); });
   return true;
 }
 
@@ -116,7 +174,22 @@ double Volume::GetVoxelSize() const
 }
 
 //------------------------------------------------------------------------------
+double Volume::Point(const glm::ivec3& ijk) const
+{
+  const size_t i = this->Offset(ijk);
+  return this->WithScalars([i](const auto* values) { return ValueOf(values[i]); });
+}
+
+//------------------------------------------------------------------------------
 double Volume::Sample(const glm::dvec3& index) const
+{
+  return this->WithScalars(
+    [this, &index](const auto* values) { return this->SampleIn(values, index); });
+}
+
+//------------------------------------------------------------------------------
+template <class T>
+double Volume::SampleIn(const T* values, const glm::dvec3& index) const
 {
   glm::ivec3 i0, i1;
   glm::dvec3 f;
@@ -139,21 +212,26 @@ double Volume::Sample(const glm::dvec3& index) const
     i1[k] = i0[k] + 1;
     f[k] = g - i0[k];
   }
+  auto at = [this, values](int x, int y, int z) {
+    return ValueOf(values[this->Offset({ x, y, z })]);
+  };
   if (this->Nearest)
   {
-    return this->Point(i0);
+    return at(i0.x, i0.y, i0.z);
   }
   // Trilinear: a NaN corner makes the whole cell NaN, i.e. transparent.
-  const double c00 = glm::mix(this->Point({ i0.x, i0.y, i0.z }), this->Point({ i1.x, i0.y, i0.z }), f.x);
-  const double c10 = glm::mix(this->Point({ i0.x, i1.y, i0.z }), this->Point({ i1.x, i1.y, i0.z }), f.x);
-  const double c01 = glm::mix(this->Point({ i0.x, i0.y, i1.z }), this->Point({ i1.x, i0.y, i1.z }), f.x);
-  const double c11 = glm::mix(this->Point({ i0.x, i1.y, i1.z }), this->Point({ i1.x, i1.y, i1.z }), f.x);
+  const double c00 = glm::mix(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x);
+  const double c10 = glm::mix(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x);
+  const double c01 = glm::mix(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x);
+  const double c11 = glm::mix(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x);
   return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
 }
 
 //------------------------------------------------------------------------------
-void Volume::BuildBlocks()
+template <class T>
+void Volume::BuildBlocksIn(const T* values)
 {
+  auto at = [this, values](const glm::ivec3& p) { return ValueOf(values[this->Offset(p)]); };
   const glm::ivec3 cells = glm::max(this->Dims - 1, glm::ivec3(1));
   this->BlockCount = (cells + AVR_BLOCK_CELLS - 1) / AVR_BLOCK_CELLS;
   this->Blocks.assign(
@@ -176,7 +254,7 @@ void Volume::BuildBlocks()
             for (int x = lo.x; x <= hi.x; ++x)
             {
               const glm::ivec3 p(x, y, z);
-              const double v = this->Point(p);
+              const double v = at(p);
               if (std::isnan(v))
               {
                 continue;
@@ -189,7 +267,7 @@ void Volume::BuildBlocks()
                 {
                   glm::ivec3 q = p;
                   ++q[k];
-                  const double w = this->Point(q);
+                  const double w = at(q);
                   if (!std::isnan(w))
                   {
                     edge[k] = std::max(edge[k], std::abs(w - v));

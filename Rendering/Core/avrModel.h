@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,41 @@ struct BlockRange
   double MaxSlope; // bound on |ds/dt| along any unit-speed world-space line
 };
 
-/// A scalar field on a regular grid, with trilinear (or nearest) reconstruction.
-/// Non-finite samples are stored as NaN; any cell touching one is transparent.
+/// The types of scalars a Volume reads where they are.
+enum class ScalarType
+{
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Int64,
+  UInt64,
+  Float32,
+  Float64
+};
+
+/// Scalars in place, in VTK's point order (x fastest): Owner keeps Data alive for as long as
+/// a volume refers to it (a VTK array, a numpy array, or a vector of the volume's own).
+struct ScalarArray
+{
+  const void* Data = nullptr;
+  ScalarType Type = ScalarType::Float64;
+  std::shared_ptr<const void> Owner;
+};
+
+/// A scalar field on a regular grid, with trilinear (or nearest) reconstruction. It reads the
+/// scalars where they are, in their own type, and keeps only its min-max blocks besides.
+/// Non-finite samples read as NaN; any cell touching one is transparent.
 class Volume
 {
 public:
-  /// Copies the scalars; \p dims counts points per axis (>= 1 each).
+  /// Refers to the scalars (dims.x * dims.y * dims.z of them); \p dims counts points per axis
+  /// (>= 1 each).
+  bool Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
+    ScalarArray scalars, bool nearest, std::string* error);
+  /// Takes the scalars over.
   bool Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
     std::vector<double> scalars, bool nearest, std::string* error);
 
@@ -50,10 +80,7 @@ public:
   double Sample(const glm::dvec3& index) const;
 
   /// The point value at integer index \p ijk.
-  double Point(const glm::ivec3& ijk) const
-  {
-    return this->Scalars[(static_cast<size_t>(ijk.z) * this->Dims.y + ijk.y) * this->Dims.x + ijk.x];
-  }
+  double Point(const glm::ivec3& ijk) const;
 
   /// Min-max grid over blocks of AVR_BLOCK_CELLS^3 cells.
   const glm::ivec3& GetBlockCount() const { return this->BlockCount; }
@@ -63,7 +90,18 @@ public:
   }
 
 private:
-  void BuildBlocks();
+  // Calls f with the scalars as a pointer to their own type.
+  template <class F>
+  decltype(auto) WithScalars(F&& f) const;
+  template <class T>
+  double SampleIn(const T* scalars, const glm::dvec3& index) const;
+  template <class T>
+  void BuildBlocksIn(const T* scalars);
+
+  size_t Offset(const glm::ivec3& ijk) const
+  {
+    return (static_cast<size_t>(ijk.z) * this->Dims.y + ijk.y) * this->Dims.x + ijk.x;
+  }
 
   glm::ivec3 Dims{ 0 };
   glm::dvec3 Origin{ 0.0 };
@@ -71,7 +109,7 @@ private:
   glm::dvec3 BoundsMin{ 0.0 };
   glm::dvec3 BoundsMax{ 0.0 };
   bool Nearest = false;
-  std::vector<double> Scalars;
+  ScalarArray Scalars;
   glm::ivec3 BlockCount{ 0 };
   std::vector<BlockRange> Blocks;
 };

@@ -162,7 +162,8 @@ bool avrOnsetKnotIn(float lo, float hi, int loHint, int hiHint)
 // which the linear run between them does not see, the answer is infinity (the step is
 // halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
 // far as the step's samples vary (variation), and the tau it may reach there counts
-// whether it lies beyond the knot or past a knot the samples straddle.
+// whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
+// may fall as well as rise: the samples' tau is what may then go missing.
 float avrBeyond(float hidden, float from, float to, int hint, float seen)
 {
   return from < to ? max(hidden, avrMaxTau(from, to, hint, hint) - seen) : hidden;
@@ -193,13 +194,21 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
     {
       return AVR_INFINITY;
     }
-    if (avrSharpKnotIn(lo, low.Scalar, low.Piece, low.Piece))
+    bool under = avrSharpKnotIn(lo, low.Scalar, low.Piece, low.Piece);
+    bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, high.Piece);
+    if (under)
     {
       hidden = avrBeyond(hidden, lo, low.Scalar, low.Piece, seen);
     }
-    if (avrSharpKnotIn(high.Scalar, hi, high.Piece, high.Piece))
+    if (over)
     {
       hidden = avrBeyond(hidden, high.Scalar, hi, high.Piece, seen);
+    }
+    // Across such a knot tau may also fall, to nothing: what the samples' tau would absorb
+    // of the light from behind may get through.
+    if (under || over)
+    {
+      hidden = max(hidden, seen);
     }
   }
   float below = max(lo, low.Scalar - variation);

@@ -518,6 +518,12 @@ void Hostile()
     Check(Validate(s).find("ReferenceTolerance must be at least") != std::string::npos,
       "ReferenceTolerance below what double resolves is refused", s.ReferenceTolerance, MinReferenceTolerance);
     s = Settings();
+    s.InitialStep = s.MinStep = s.MaxStep = 2.0 * AVR_SAMPLE_CELLS;
+    Check(Validate(s).find("MinStep") != std::string::npos,
+      "budget control: a MinStep at which no step is refined is refused", s.MinStep, 2.0 * AVR_SAMPLE_CELLS);
+    s.Control = ErrorControl::Paper;
+    Check(Validate(s).empty(), "paper control: the same fixed step is taken", s.MinStep, s.MinStep);
+    s = Settings();
     s.IntegrationMethod = static_cast<Method>(42);
     Check(Validate(s).find("IntegrationMethod must be one of") != std::string::npos, "IntegrationMethod 42 is refused", 42, 3);
   }

@@ -387,6 +387,14 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         with self.assertRaises(ValueError) as raised:
             adaptivevolume.integrate_image(image, prop, camera, 4, 0)
         self.assertIn("at least 1 x 1", str(raised.exception))
+        with self.assertRaises(ValueError) as raised:
+            adaptivevolume.integrate_image(None, prop, camera, 4, 4)
+        self.assertIn("No input image data", str(raised.exception))
+        # A floor at which no step is refined.
+        with self.assertRaises(ValueError) as raised:
+            adaptivevolume.integrate_image(image, prop, camera, 4, 4, InitialStep=1e8,
+                                           MinStep=1e8, MaxStep=1e8)
+        self.assertIn("MinStep", str(raised.exception))
         parallel = vtkCamera()
         parallel.DeepCopy(camera)
         parallel.SetViewUp(*np.subtract(camera.GetPosition(), camera.GetFocalPoint()))
@@ -404,6 +412,50 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         rgba, evaluations, _ = adaptivevolume.integrate_image(image, prop, camera, 8, 8,
                                                               threads=1)
         self.assertTrue(np.isfinite(rgba).all() and evaluations.sum() > 0)
+
+    def test_10_gl_hostile_input(self):
+        """The mapper on what a careful user may hand it: opacity above 1 and colours outside
+        [0, 1] (clamped between the nodes, as the CPU path, which the image agrees with), a
+        step bound past float's integers, and an empty opacity function (the stock ray
+        caster, with a reason)."""
+        image = adaptivevolume.marschner_lobb(24)
+        renderer, window = vtkRenderer(), vtkRenderWindow()
+        window.SetSize(32, 32)
+        window.AddRenderer(renderer)
+        prop = vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        opacity, color = vtkPiecewiseFunction(), vtkColorTransferFunction()
+        opacity.AddPoint(0.0, 0.0)
+        opacity.AddPoint(1.0, 5.0)
+        color.AddRGBPoint(0.0, 2.0, 0.5, -1.0)
+        color.AddRGBPoint(1.0, -1.0, 0.5, 3.0)
+        prop.SetScalarOpacity(opacity)
+        prop.SetColor(color)
+        prop.SetScalarOpacityUnitDistance(4.0)
+        mapper = vtkAdaptiveVolumeMapper()
+        mapper.SetInputData(image)
+        mapper.SetMaxStepsPerRay(2 ** 31 - 1)
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        adaptivevolume.attach(volume)
+        renderer.AddVolume(volume)
+        renderer.ResetCamera()
+        renderer.GetActiveCamera().Azimuth(30.0)
+        renderer.GetActiveCamera().Elevation(20.0)
+        renderer.ResetCameraClippingRange()
+        gl, _, truncated = adaptivevolume.capture_float(renderer, mapper)
+        reference, counted, _ = adaptivevolume.integrate_image(
+            image, prop, renderer.GetActiveCamera(), 32, 32, IntegrationMethod=REFERENCE)
+        above = adaptivevolume.compare(gl, reference, 0.005 + FLOAT_FLOOR, counted > 0)["above"]
+        self.assertEqual(truncated, 0)
+        self.assertLessEqual(max(above), 0.001, above)
+        self.assertTrue((gl[:, :3] <= gl[:, 3:] + 1e-6).all())
+        opacity.RemoveAllPoints()
+        window.Render()
+        self.assertIn("cannot read", mapper.GetFallbackReason())
+        renderer.RemoveAllViewProps()
+        window.Finalize()
 
 
 if __name__ == "__main__":
