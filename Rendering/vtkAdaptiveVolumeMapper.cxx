@@ -60,6 +60,7 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;               // the switches of what is installed there
   std::string ToleranceWarning;            // the last one given (once per tolerance)
+  std::string PrecisionWarning;            // likewise, once per input
   bool Active = false;                     // this frame renders with our GLSL
   bool UniformsSet = false;                // the bound program got our uniforms this pass
   int Frame = 0;                           // counts GPURender calls: see avr_frame
@@ -395,6 +396,12 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     this->RenderStock(ren, vol, "an input or volume property it cannot read (see the error)");
     return;
   }
+  const std::string imprecise = avr::ShaderPrecisionWarning(in.Model.GetField());
+  if (!imprecise.empty() && imprecise != in.PrecisionWarning)
+  {
+    vtkWarningMacro(<< imprecise);
+  }
+  in.PrecisionWarning = imprecise;
   if (in.Tables.PieceCount > avr::ShaderMaxPieces)
   {
     this->RenderStock(ren, vol,

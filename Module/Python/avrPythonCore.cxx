@@ -460,6 +460,9 @@ PYBIND11_MODULE(_core, m)
       "camera (position, focal point, clipping range) viewing a volume placed by data_to_world "
       "(its 4 x 4 matrix).");
 
+  m.def("shader_precision_warning",
+    [](const ImageScene& scene) { return avr::ShaderPrecisionWarning(scene.Field); },
+    py::arg("scene"), "Empty where float positions resolve the volume, else a warning.");
   m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
     "Empty where the GLSL integrates at this tolerance, else what it does instead.");
 

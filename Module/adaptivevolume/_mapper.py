@@ -77,6 +77,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._volume = None
         self._fallback = ""
         self._tolerance_warning = ""
+        self._precision_warning = ""
         self._cache = _scene.SceneCache()
         self._scene = None
         self._blocks = vtkTextureObject()
@@ -342,6 +343,10 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             self._render_stock(volume,
                                "an input or volume property it cannot read (see the error)")
             return
+        imprecise = _core.shader_precision_warning(self._cache.scene)
+        if imprecise and imprecise != self._precision_warning:
+            _message("Warning", self, imprecise)
+        self._precision_warning = imprecise
         if self._scene.piece_count > _core.MAX_PIECES:
             self._render_stock(volume, "transfer functions of more than %d pieces"
                                % _core.MAX_PIECES)

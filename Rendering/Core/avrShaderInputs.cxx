@@ -119,6 +119,23 @@ ShaderTables MakeShaderTables(
 }
 
 //------------------------------------------------------------------------------
+std::string ShaderPrecisionWarning(const Volume& field)
+{
+  const glm::dvec3 far = glm::max(glm::abs(field.GetBoundsMin()), glm::abs(field.GetBoundsMax()));
+  const double voxels = std::max(far.x, std::max(far.y, far.z)) / field.GetVoxelSize();
+  if (!(voxels > ShaderMaxVoxelsFromOrigin))
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << "The volume lies " << voxels << " voxels from the world origin, farther than float "
+       << "positions resolve (" << ShaderMaxVoxelsFromOrigin << "): the GPU image may be blank "
+       << "or wrong, as the stock mapper's. Translate the data nearer the origin "
+       << "(vtkAdaptiveVolumeIntegrator, in double, is right there).";
+  return text.str();
+}
+
+//------------------------------------------------------------------------------
 std::string ShaderToleranceWarning(double tolerance)
 {
   if (!(tolerance < ShaderMinTolerance))

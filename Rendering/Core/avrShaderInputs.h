@@ -32,6 +32,14 @@ constexpr double ShaderMinTolerance = 3e-4;
 /// up to 2^24): a larger one is lowered to it.
 constexpr int ShaderMaxStepsPerRay = 1 << 24;
 
+/// Positions are float in VTK's GPU ray set-up and in the shader: a volume farther from the
+/// world origin than this many of its smallest spacings is resolved there to less than 1/64
+/// of a voxel (2^24 / 64).
+constexpr double ShaderMaxVoxelsFromOrigin = 262144.0;
+
+/// Empty where float positions resolve \p field, else a warning that the image may be wrong.
+std::string ShaderPrecisionWarning(const Volume& field);
+
 /// Empty where the shader integrates at \p tolerance, else what it does instead.
 std::string ShaderToleranceWarning(double tolerance);
 

@@ -17,7 +17,8 @@ import time
 import unittest
 
 import numpy as np
-from vtkmodules.vtkCommonCore import VTK_OBJECT, vtkCommand, vtkVersion, vtkWeakReference
+from vtkmodules.vtkCommonCore import (VTK_OBJECT, vtkCommand, vtkFileOutputWindow,
+                                      vtkOutputWindow, vtkVersion, vtkWeakReference)
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -451,6 +452,22 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertEqual(truncated, 0)
         self.assertLessEqual(max(above), 0.001, above)
         self.assertTrue((gl[:, :3] <= gl[:, 3:] + 1e-6).all())
+        # A volume a billion voxels from the origin: float positions cannot resolve it (the
+        # stock mapper draws nothing either), and the mapper says so.
+        log = os.path.join(TEMPORARY, "gl_hostile_input.log")
+        output = vtkFileOutputWindow()
+        output.SetFileName(log)
+        output.FlushOn()
+        previous = vtkOutputWindow.GetInstance()
+        vtkOutputWindow.SetInstance(output)
+        image.SetOrigin(1e9, 0.0, 0.0)
+        renderer.ResetCamera()
+        window.Render()
+        vtkOutputWindow.SetInstance(previous)
+        image.SetOrigin(0.0, 0.0, 0.0)
+        renderer.ResetCamera()
+        with open(log) as text:
+            self.assertIn("farther than float positions resolve", text.read())
         opacity.RemoveAllPoints()
         window.Render()
         self.assertIn("cannot read", mapper.GetFallbackReason())

@@ -32,7 +32,8 @@ for version in $versions; do
   base_site=$("$base/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
   site=$("$venv/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
   echo "$base_site" > "$site/vtk-from-base.pth"
-  "$venv/bin/pip" install -q --no-deps --no-index "$work"/wheel/adaptivevolume-*.whl
+  # Forced: a copy of the package in the shared base would otherwise count as installed.
+  "$venv/bin/pip" install -q --no-deps --no-index --force-reinstall "$work"/wheel/adaptivevolume-*.whl
 
   osmesa=(env -u DISPLAY VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow
     VTK_TESTING_IMAGE_COMPARE_METHOD=LEGACY_VALID "$venv/bin/python")
