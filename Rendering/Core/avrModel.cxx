@@ -174,13 +174,6 @@ double Volume::GetVoxelSize() const
 }
 
 //------------------------------------------------------------------------------
-double Volume::Point(const glm::ivec3& ijk) const
-{
-  const size_t i = this->Offset(ijk);
-  return this->WithScalars([i](const auto* values) { return ValueOf(values[i]); });
-}
-
-//------------------------------------------------------------------------------
 double Volume::Sample(const glm::dvec3& index) const
 {
   return this->WithScalars(

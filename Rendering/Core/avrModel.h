@@ -79,9 +79,6 @@ public:
   /// The reconstructed scalar at continuous index coordinates (clamped to the grid).
   double Sample(const glm::dvec3& index) const;
 
-  /// The point value at integer index \p ijk.
-  double Point(const glm::ivec3& ijk) const;
-
   /// Min-max grid over blocks of AVR_BLOCK_CELLS^3 cells.
   const glm::ivec3& GetBlockCount() const { return this->BlockCount; }
   const BlockRange& GetBlock(const glm::ivec3& b) const
