@@ -88,4 +88,10 @@
 // the MRI head preset on ch2 reaches 0.75 of it, the opacity spike 1,000 times it.
 #define AVR_SHARP_DEPTH_CHANGE 1.0
 
+// Budget control: a piece is sharp too where its colour can change by more than this over one
+// voxel of travel at the field's steepest slope, times what a voxel of it absorbs: a colour
+// edge that thick steps cross. Measured: the benchmark's presets reach 0.19 of it, a random
+// scene whose colour steps by 0.7 over 0.3% of the range 37 times it (which missed epsilon).
+#define AVR_SHARP_COLOR_CHANGE 1.0
+
 #endif

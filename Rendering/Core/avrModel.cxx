@@ -744,12 +744,18 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
       }
     }
   }
-  // A piece is sharp where |dtau/ds| * steepest * voxel^2 exceeds AVR_SHARP_DEPTH_CHANGE; a
-  // knot is sharp where it ends a sharp piece or tau jumps there.
+  // A piece is sharp where |dtau/ds| * steepest * voxel^2 exceeds AVR_SHARP_DEPTH_CHANGE, or
+  // its colour's change over a voxel of travel, times a voxel's absorption, exceeds
+  // AVR_SHARP_COLOR_CHANGE; a knot is sharp where it ends a sharp piece or tau jumps there.
   const std::vector<TransferFunction::Piece>& pieces = transfer.GetPieces();
   const double voxel = field.GetVoxelSize();
   const double sharpSlope =
     steepest > 0.0 ? AVR_SHARP_DEPTH_CHANGE / (steepest * voxel * voxel) : Infinity;
+  auto sharpColor = [steepest, voxel](const TransferFunction::Piece& p) {
+    const glm::dvec3 slope = glm::abs(p.ColorSlope);
+    return std::max(slope.x, std::max(slope.y, slope.z)) * steepest * voxel *
+      -std::expm1(-p.MaxTau * voxel) > AVR_SHARP_COLOR_CHANGE;
+  };
   this->SharpThrough.assign(1, 0);
   this->OnsetThrough.assign(1, 0);
   for (size_t i = 1; i < pieces.size(); ++i)
@@ -757,7 +763,8 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
     const TransferFunction::Piece& p = pieces[i];
     const TransferFunction::Piece& last = pieces[i - 1];
     const bool jump = std::abs(p.Tau - last.EndTau) > 1e-12 * (1.0 + p.Tau);
-    const bool sharp = jump || p.TauSlope > sharpSlope || last.TauSlope > sharpSlope;
+    const bool sharp = jump || p.TauSlope > sharpSlope || last.TauSlope > sharpSlope ||
+      sharpColor(p) || sharpColor(last);
     const bool onset = !sharp && (last.MaxTau == 0.0) != (p.MaxTau == 0.0);
     this->SharpThrough.push_back(this->SharpThrough.back() + (sharp ? 1 : 0));
     this->OnsetThrough.push_back(this->OnsetThrough.back() + (onset ? 1 : 0));

@@ -8,7 +8,7 @@ interpolation, parallel or perspective cameras, some inside the volume. For each
 must give finite premultiplied pixels (0 <= rgb <= alpha <= 1) and keep epsilon (the GL path
 epsilon + its float floor) on at least MIN_KEPT of the rays the reference covers.
 
-    TestRandomScenes.py [--scenes N] [--seed S] [--pixels P] [--no-gl]
+    TestRandomScenes.py [--scenes N | --scene K] [--seed S] [--pixels P] [--no-gl]
 
 The tests run a few dozen scenes; Testing/run-random-scenes.sh runs a thousand.
 """
@@ -39,22 +39,15 @@ TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty
 # are the budget control's estimate (two segments against one, second order) fooled where s(t)
 # bends within a step, at cell faces, in a way both agree on (README, Known limits).
 KNOWN_MISSES = {
-    (2, 164): "alpha = 1 band on a grid one cell thick: thick segments whose colour varies "
-              "along a bent s (CPU eps 0.005: 0.0051 on 1 of 150 rays)",
     (2, 167): "a 256-node curve on int32 data (CPU eps 0.001: 0.00125 on 1 of 470 rays)",
     (952, 6): "a 256-node curve on a 4x2x4 int32 grid, s swinging half its range within a step "
               "(CPU and GL eps 0.005: 0.0065 on 1 of 69 rays)",
     (2, 256): "GL: a ray clipping a corner of the box over less than a voxel, which VTK's ray "
               "set-up drops as for the stock mapper (0.048 on 1 of 214 rays)",
     (3, 62): "a 256-node curve, camera inside (CPU eps 0.001: 0.0015)",
-    (3, 80): "a ramp whose colour steps by 0.7 over 0.3% of the range, steps of optical depth 1: "
-             "colour knots do not count as sharp (CPU eps 0.001: 0.0019 on 3 of 270 rays; GL "
-             "eps 0.01: 0.0108)",
-    (3, 82): "a 256-node curve on uint16 data (CPU eps 0.001: 0.0021)",
     (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
               "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
               "with the stock mapper (0.153 on 30% of the rays)",
-    (3, 204): "a ramp on uint8 data, camera inside (CPU eps 0.001: 0.0022)",
 }
 
 
@@ -240,7 +233,8 @@ def run_scene(index, seed, pixels, gl):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--scenes", type=int, default=12)
+    parser.add_argument("--scenes", type=int, default=12, help="scenes 0 .. N - 1")
+    parser.add_argument("--scene", type=int, help="this scene only (to look at one again)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--pixels", type=int, default=24)
     parser.add_argument("--no-gl", action="store_true", help="the CPU path only")
@@ -248,7 +242,8 @@ def main():
     gl = None if args.no_gl else GLPath(args.pixels)
     start = time.time()
     failed, known, rays = 0, 0, 0
-    for index in range(args.scenes):
+    indices = [args.scene] if args.scene is not None else range(args.scenes)
+    for index in indices:
         failures, covered = run_scene(index, args.seed, args.pixels, gl)
         rays += covered
         miss = KNOWN_MISSES.get((args.seed, index))
@@ -263,7 +258,7 @@ def main():
             print("FAILED " + line)
         sys.stdout.flush()
     print("%d of %d random scenes (seed %d, %d covered rays, %s) passed in %.0f s, %d known "
-          "misses apart" % (args.scenes - failed - known, args.scenes, args.seed, rays,
+          "misses apart" % (len(indices) - failed - known, len(indices), args.seed, rays,
                             "CPU path only" if gl is None else "CPU and GL paths",
                             time.time() - start, known))
     return 1 if failed else 0
