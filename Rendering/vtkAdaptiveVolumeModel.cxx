@@ -18,31 +18,6 @@
 
 namespace
 {
-// The core's name for a C++ scalar type.
-template <class T>
-avr::ScalarType ScalarTypeOf()
-{
-  if constexpr (std::is_floating_point_v<T>)
-  {
-    return sizeof(T) == 4 ? avr::ScalarType::Float32 : avr::ScalarType::Float64;
-  }
-  else
-  {
-    constexpr bool s = std::is_signed_v<T>;
-    switch (sizeof(T))
-    {
-      case 1:
-        return s ? avr::ScalarType::Int8 : avr::ScalarType::UInt8;
-      case 2:
-        return s ? avr::ScalarType::Int16 : avr::ScalarType::UInt16;
-      case 4:
-        return s ? avr::ScalarType::Int32 : avr::ScalarType::UInt32;
-      default:
-        return s ? avr::ScalarType::Int64 : avr::ScalarType::UInt64;
-    }
-  }
-}
-
 // Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
 // the linear default), which this model joins linearly.
 bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
@@ -109,18 +84,17 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkO
     return false;
   }
   // The model reads the scalars where they are, holding the array; one in another layout
-  // (which would have no pointer to its values) is read into doubles once.
+  // (which would have no pointer to its values) or type is read into doubles once.
   avr::ScalarArray values;
-  if (scalars->HasStandardMemoryLayout())
+  values.Count = static_cast<size_t>(scalars->GetNumberOfTuples());
+  bool known = false;
+  switch (scalars->GetDataType())
   {
-    switch (scalars->GetDataType())
-    {
-      vtkTemplateMacro(values.Type = ScalarTypeOf<VTK_TT>());
-      default:
-        vtkErrorWithObjectMacro(reporter, << "The input scalars have a type this model cannot "
-                                             "read: " << scalars->GetDataTypeAsString() << ".");
-        return false;
-    }
+    vtkTemplateMacro(known = avr::ScalarTypeOf(std::is_floating_point_v<VTK_TT>,
+                       std::is_signed_v<VTK_TT>, sizeof(VTK_TT), &values.Type));
+  }
+  if (known && scalars->HasStandardMemoryLayout())
+  {
     values.Data = scalars->GetVoidPointer(0);
     values.Owner = std::shared_ptr<const void>(
       values.Data, [array = vtkSmartPointer<vtkDataArray>(scalars)](const void*) {});
@@ -133,7 +107,7 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkO
     {
       (*copy)[i] = scalars->GetTuple1(static_cast<vtkIdType>(i));
     }
-    values = avr::ScalarArray{ copy->data(), avr::ScalarType::Float64, copy };
+    values = avr::ScalarArray{ copy->data(), copy->size(), avr::ScalarType::Float64, copy };
   }
   int extent[6];
   input->GetExtent(extent);

@@ -40,31 +40,6 @@ glm::dvec3 Vec3(const std::vector<double>& v, const char* what)
   return { v[0], v[1], v[2] };
 }
 
-// The core's name for a numpy dtype it reads in place, if it has one.
-bool ScalarTypeOf(const py::dtype& dtype, avr::ScalarType& type)
-{
-  const char kind = dtype.kind();
-  const py::ssize_t size = dtype.itemsize();
-  const avr::ScalarType ints[4][2] = { { avr::ScalarType::Int8, avr::ScalarType::UInt8 },
-    { avr::ScalarType::Int16, avr::ScalarType::UInt16 },
-    { avr::ScalarType::Int32, avr::ScalarType::UInt32 },
-    { avr::ScalarType::Int64, avr::ScalarType::UInt64 } };
-  for (int k = 0; k < 4; ++k)
-  {
-    if ((kind == 'i' || kind == 'u') && size == (1 << k))
-    {
-      type = ints[k][kind == 'u' ? 1 : 0];
-      return true;
-    }
-  }
-  if (kind == 'f' && (size == 4 || size == 8))
-  {
-    type = size == 4 ? avr::ScalarType::Float32 : avr::ScalarType::Float64;
-    return true;
-  }
-  return false;
-}
-
 // Scalars in VTK's point order (x fastest), as numpy's (nz, ny, nx). A C-contiguous array of
 // a type the core reads is read in place, and held; any other is copied into doubles once.
 avr::Volume MakeVolume(py::array scalars, const std::vector<double>& origin,
@@ -75,12 +50,17 @@ avr::Volume MakeVolume(py::array scalars, const std::vector<double>& origin,
     throw std::invalid_argument("scalars must be a 3D array (nz, ny, nx)");
   }
   avr::ScalarArray values;
-  if (!(scalars.flags() & py::array::c_style) || !ScalarTypeOf(scalars.dtype(), values.Type))
+  const char kind = scalars.dtype().kind();
+  const bool known = (kind == 'f' || kind == 'i' || kind == 'u') &&
+    avr::ScalarTypeOf(
+      kind == 'f', kind != 'u', static_cast<size_t>(scalars.itemsize()), &values.Type);
+  if (!(scalars.flags() & py::array::c_style) || !known)
   {
     scalars = Doubles::ensure(scalars);
     values.Type = avr::ScalarType::Float64;
   }
   values.Data = scalars.data();
+  values.Count = static_cast<size_t>(scalars.size());
   // The array is released with the GIL, whichever thread lets the volume go.
   PyObject* held = scalars.inc_ref().ptr();
   values.Owner = std::shared_ptr<const void>(values.Data, [held](const void*) {
@@ -267,12 +247,13 @@ py::tuple IntegrateImage(const ImageScene& image, Doubles ndcToWorld, int width,
   {
     throw std::invalid_argument("ndc_to_world must be a 4 x 4 matrix");
   }
-  const avr::Settings s = MakeSettings(settings, image.Field.GetVoxelSize());
-  const std::string invalid = avr::Validate(MakeSettings(settings, 1.0));
+  const avr::Settings voxelUnits = MakeSettings(settings, 1.0);
+  const std::string invalid = avr::Validate(voxelUnits);
   if (!invalid.empty())
   {
     throw std::invalid_argument("Invalid settings: " + invalid);
   }
+  const avr::Settings s = avr::InWorldLengths(voxelUnits, image.Field.GetVoxelSize());
   avr::ImageRays rays;
   rays.Width = width;
   rays.Height = height;

@@ -58,10 +58,7 @@ bool OutsideUnit(const std::vector<TransferFunction::Node>& nodes, int values)
   }
   return false;
 }
-} // namespace
 
-namespace
-{
 // A scalar as the model reads it: non-finite values are NaN.
 template <class T>
 double ValueOf(T v)
@@ -76,6 +73,33 @@ double ValueOf(T v)
   }
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+bool ScalarTypeOf(bool floating, bool isSigned, size_t bytes, ScalarType* type)
+{
+  if (floating)
+  {
+    if (bytes == 4 || bytes == 8)
+    {
+      *type = bytes == 4 ? ScalarType::Float32 : ScalarType::Float64;
+      return true;
+    }
+    return false;
+  }
+  const ScalarType signedTypes[4] = { ScalarType::Int8, ScalarType::Int16, ScalarType::Int32,
+    ScalarType::Int64 };
+  const ScalarType unsignedTypes[4] = { ScalarType::UInt8, ScalarType::UInt16,
+    ScalarType::UInt32, ScalarType::UInt64 };
+  for (int k = 0; k < 4; ++k)
+  {
+    if (bytes == size_t(1) << k)
+    {
+      *type = isSigned ? signedTypes[k] : unsignedTypes[k];
+      return true;
+    }
+  }
+  return false;
+}
 
 //------------------------------------------------------------------------------
 template <class F>
@@ -112,15 +136,9 @@ decltype(auto) Volume::WithScalars(F&& f) const
 bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
   std::vector<double> scalars, bool nearest, std::string* error)
 {
-  const glm::ivec3 counted = glm::max(dims, glm::ivec3(0));
-  if (scalars.size() != static_cast<size_t>(counted.x) * counted.y * counted.z)
-  {
-    *error = "the number of scalars does not match the grid";
-    return false;
-  }
   auto owned = std::make_shared<std::vector<double>>(std::move(scalars));
-  return this->Set(dims, origin, spacing, ScalarArray{ owned->data(), ScalarType::Float64, owned },
-    nearest, error);
+  return this->Set(dims, origin, spacing,
+    ScalarArray{ owned->data(), owned->size(), ScalarType::Float64, owned }, nearest, error);
 }
 
 //------------------------------------------------------------------------------
@@ -132,9 +150,9 @@ bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dv
     *error = "the grid has an empty extent";
     return false;
   }
-  if (!scalars.Data)
+  if (!scalars.Data || scalars.Count != static_cast<size_t>(dims.x) * dims.y * dims.z)
   {
-    *error = "the grid has no scalars";
+    *error = "the number of scalars does not match the grid";
     return false;
   }
   for (int k = 0; k < 3; ++k)

@@ -36,11 +36,17 @@ enum class ScalarType
   Float64
 };
 
-/// Scalars in place, in VTK's point order (x fastest): Owner keeps Data alive for as long as
-/// a volume refers to it (a VTK array, a numpy array, or a vector of the volume's own).
+/// The ScalarType of values \p bytes long, floating-point or integer of that signedness;
+/// false if there is none.
+bool ScalarTypeOf(bool floating, bool isSigned, size_t bytes, ScalarType* type);
+
+/// Scalars in place, in VTK's point order (x fastest): Count values at Data, which Owner keeps
+/// alive for as long as a volume refers to them (a VTK array, a numpy array, or a vector of
+/// the volume's own).
 struct ScalarArray
 {
   const void* Data = nullptr;
+  size_t Count = 0;
   ScalarType Type = ScalarType::Float64;
   std::shared_ptr<const void> Owner;
 };
