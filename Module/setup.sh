@@ -11,17 +11,21 @@ avr_build=${AVR_BUILD_DIR:-$avr_root/build}
 # Mesa's software OpenGL, and a real MRI head (mricron-data's ch2.nii.gz).
 avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-numpy python3-matplotlib
   xvfb xauth libgl1-mesa-dri mricron-data libosmesa6 python3-venv)
-avr_missing=()
-for p in "${avr_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || avr_missing+=("$p")
-done
-if ((${#avr_missing[@]})); then
-  echo "-- installing: ${avr_missing[*]}"
-  avr_sudo=""
-  [ "$(id -u)" = 0 ] || avr_sudo=sudo
-  $avr_sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $avr_sudo apt-get install -y -qq "${avr_missing[@]}" >/dev/null
-fi
+avr_sudo=""
+[ "$(id -u)" = 0 ] || avr_sudo=sudo
+# Installs the Debian packages named that are not installed yet (ParaView/setup.sh calls it too).
+avr_install() {
+  local missing=() p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "-- installing: ${missing[*]}"
+    $avr_sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $avr_sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+  fi
+}
+avr_install "${avr_packages[@]}"
 
 if [ ! -f "$avr_build/CMakeCache.txt" ]; then
   # Debian's VTK is wrapped for /usr/bin/python3, whatever python3 comes first on PATH.

@@ -165,7 +165,8 @@ bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
   }
 
   const bool nearest = this->VolumeProperty->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  return this->Internals->Model.UpdateField(input, nearest, this) &&
+  return this->Internals->Model.UpdateField(
+           input, input->GetPointData()->GetScalars(), nearest, this->WholeBounds, this) &&
     this->Internals->Model.UpdateTransfer(this->VolumeProperty, this);
 }
 

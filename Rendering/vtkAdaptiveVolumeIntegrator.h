@@ -145,6 +145,18 @@ public:
 
   ///@{
   /**
+   * The world bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the whole dataset when the input
+   * is one brick of it, as on each rank of a distributed render whose bricks are composited in
+   * depth order: the BUDGET control then spreads its error budget over each ray's length
+   * through the whole box, so that the bricks' errors add up to at most Tolerance. Empty (a
+   * min above its max, the default): the input is the whole.
+   */
+  vtkSetVector6Macro(WholeBounds, double);
+  vtkGetVector6Macro(WholeBounds, double);
+  ///@}
+
+  ///@{
+  /**
    * Transfer functions, unit distance and interpolation. Required.
    */
   void SetVolumeProperty(vtkVolumeProperty* property);
@@ -213,6 +225,7 @@ protected:
   double RiemannStep = 0;
   double ReferenceTolerance = 0;
   int MaxStepsPerRay = 0;
+  double WholeBounds[6] = { 1, -1, 1, -1, 1, -1 };
   int OutputSize[2] = { 256, 256 };
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;

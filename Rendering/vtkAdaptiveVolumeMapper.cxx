@@ -114,6 +114,16 @@ const char* vtkAdaptiveVolumeMapper::GetErrorControlAsString()
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkAdaptiveVolumeMapper::SelectedScalars(vtkImageData* image, bool* cells)
+{
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  *cells = cellFlag != 0;
+  return scalars;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkAdaptiveVolumeMapper::FindFallbackReason(vtkRenderer*, vtkVolume* vol)
 {
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
@@ -122,12 +132,13 @@ std::string vtkAdaptiveVolumeMapper::FindFallbackReason(vtkRenderer*, vtkVolume*
     return "input that is not image data";
   }
   vtkVolumeProperty* property = vol->GetProperty();
-  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  bool cells = false;
+  vtkDataArray* scalars = this->SelectedScalars(input, &cells);
   if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     return "a blend mode other than composite";
   }
-  if (!scalars || scalars->GetNumberOfComponents() != 1)
+  if (!scalars || cells || scalars->GetNumberOfComponents() != 1)
   {
     return "input that is not one component of point scalars";
   }
@@ -165,7 +176,9 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   vtkInternals& in = *this->Internals;
   vtkVolumeProperty* property = vol->GetProperty();
   const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  if (!in.Model.UpdateField(in.Integrated, nearest, this) ||
+  bool cells = false;
+  if (!in.Model.UpdateField(in.Integrated, this->SelectedScalars(in.Integrated, &cells), nearest,
+        this->WholeBounds, this) ||
     !in.Model.UpdateTransfer(property, this))
   {
     return false;
@@ -228,6 +241,7 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   switches.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   switches.ExactInterpolation = this->ExactInterpolation;
   switches.EvaluationOutput = this->EvaluationOutput;
+  switches.WholeBounds = in.Model.GetField().HasWholeBounds();
   switches.PieceSearchSteps = in.Tables.PieceSearchSteps;
   const std::string defines = avr::ShaderDefines(switches);
   if (in.ShaderVolume == vol && in.ShaderDefines == defines)
@@ -323,8 +337,9 @@ vtkImageData* vtkAdaptiveVolumeMapper::SlabOf(vtkImageData* image)
   {
     return in.Slab;
   }
-  vtkDataArray* from = image->GetPointData()->GetScalars();
-  if (!from)
+  bool cells = false;
+  vtkDataArray* from = this->SelectedScalars(image, &cells);
+  if (!from || cells)
   {
     return nullptr; // the fallback check reports it
   }
@@ -481,8 +496,15 @@ void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, v
 //------------------------------------------------------------------------------
 void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->Internals->Blocks->ReleaseGraphicsResources(window);
-  this->Internals->Transfer->ReleaseGraphicsResources(window);
+  // Only textures that were made: releasing one makes the window current, which a window
+  // being destroyed (ParaView's views at exit) may no longer be.
+  for (vtkTextureObject* texture : { this->Internals->Blocks.Get(), this->Internals->Transfer.Get() })
+  {
+    if (texture->GetHandle() != 0)
+    {
+      texture->ReleaseGraphicsResources(window);
+    }
+  }
   this->Internals->TablesFieldVersion = -1;
   this->Superclass::ReleaseGraphicsResources(window);
 }

@@ -55,6 +55,7 @@
 
 #include <string> // For FallbackReason
 
+class vtkDataArray;
 class vtkShaderProgram;
 
 class ADAPTIVEVOLUMERENDERING_EXPORT vtkAdaptiveVolumeMapper
@@ -138,6 +139,18 @@ public:
 
   ///@{
   /**
+   * The world bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the whole dataset when the input
+   * is one brick of it, as on each rank of a distributed render whose bricks are composited in
+   * depth order: the BUDGET control then spreads its error budget over each ray's length
+   * through the whole box, so that the bricks' errors add up to at most Tolerance. Empty (a
+   * min above its max, the default): the input is the whole.
+   */
+  vtkSetVector6Macro(WholeBounds, double);
+  vtkGetVector6Macro(WholeBounds, double);
+  ///@}
+
+  ///@{
+  /**
    * Interpolate samples in the shader, in float, from the eight texels (default on), or
    * with the texture unit's filtering. Recompiles the shader.
    */
@@ -186,6 +199,7 @@ protected:
   double MaxStep = 0;
   double RiemannStep = 0;
   int MaxStepsPerRay = 0;
+  double WholeBounds[6] = { 1, -1, 1, -1, 1, -1 };
   bool ExactInterpolation = true;
   bool EvaluationOutput = false;
   std::string FallbackReason;
@@ -194,6 +208,9 @@ private:
   vtkAdaptiveVolumeMapper(const vtkAdaptiveVolumeMapper&) = delete;
   void operator=(const vtkAdaptiveVolumeMapper&) = delete;
 
+  // The array of \p image this mapper draws, as the superclass selects it (ScalarMode,
+  // ArrayName or ArrayId), and whether it is cell data.
+  vtkDataArray* SelectedScalars(vtkImageData* image, bool* cells);
   // What this integrator cannot render; empty if it can.
   std::string FindFallbackReason(vtkRenderer* ren, vtkVolume* vol);
   // GPURender for the input the superclass holds (a single slice made a slab).

@@ -11,6 +11,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -48,15 +49,37 @@ bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::N
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkObject* reporter)
+bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scalars,
+  bool nearest, const double wholeBounds[6], vtkObject* reporter)
 {
-  if (this->FieldValid && this->FieldSource == input && this->FieldTime == input->GetMTime() &&
-    this->FieldNearest == nearest)
+  std::array<double, 6> whole{};
+  std::copy(wholeBounds, wholeBounds + 6, whole.begin());
+  const bool hasWhole =
+    whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5];
+  // The whole dataset's box changes no sample: the field is kept, its users refresh.
+  auto applyWhole = [&]() {
+    if (hasWhole)
+    {
+      this->Field.SetWholeBounds(
+        glm::dvec3(whole[0], whole[2], whole[4]), glm::dvec3(whole[1], whole[3], whole[5]));
+    }
+    else
+    {
+      this->Field.ClearWholeBounds();
+    }
+    this->FieldWholeBounds = whole;
+  };
+  if (this->FieldValid && this->FieldSource == input && this->FieldArray == scalars &&
+    this->FieldTime == input->GetMTime() && this->FieldNearest == nearest)
   {
+    if (whole != this->FieldWholeBounds)
+    {
+      applyWhole();
+      ++this->FieldVersion;
+    }
     return true;
   }
   this->FieldValid = false;
-  vtkDataArray* scalars = input->GetPointData()->GetScalars();
   int dims[3];
   input->GetDimensions(dims);
   if (input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
@@ -124,8 +147,10 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, bool nearest, vtkO
     vtkErrorWithObjectMacro(reporter, << "Unusable input: " << error << ".");
     return false;
   }
+  applyWhole();
   scalars->GetRange(this->ScalarRange, 0);
   this->FieldSource = input;
+  this->FieldArray = scalars;
   this->FieldTime = input->GetMTime();
   this->FieldNearest = nearest;
   this->FieldValid = true;

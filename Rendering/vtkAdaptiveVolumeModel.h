@@ -14,6 +14,9 @@
 
 #include "vtkType.h"
 
+#include <array>
+
+class vtkDataArray;
 class vtkImageData;
 class vtkObject;
 class vtkVolumeProperty;
@@ -21,9 +24,13 @@ class vtkVolumeProperty;
 class vtkAdaptiveVolumeModel
 {
 public:
-  /// Rebuilds the field if \p input or \p nearest changed. False, with an error reported
-  /// through \p reporter, if the input cannot be integrated.
-  bool UpdateField(vtkImageData* input, bool nearest, vtkObject* reporter);
+  /// Rebuilds the field if \p input, \p scalars (its point array to integrate, as the
+  /// caller's mapper selects it; nullptr if none) or \p nearest changed. \p wholeBounds (xmin, xmax, ...,
+  /// world coordinates) is the box of the dataset \p input is a brick of, empty (a min above
+  /// its max) when it is the whole (avr::Volume::SetWholeBounds). False, with an error
+  /// reported through \p reporter, if the input cannot be integrated.
+  bool UpdateField(vtkImageData* input, vtkDataArray* scalars, bool nearest,
+    const double wholeBounds[6], vtkObject* reporter);
 
   /// Rebuilds the transfer functions if \p property changed (component 0 is used).
   bool UpdateTransfer(vtkVolumeProperty* property, vtkObject* reporter);
@@ -47,8 +54,10 @@ private:
   avr::SceneIndex Index; // of Field and Transfer, rebuilt with either
   double ScalarRange[2] = { 0.0, 0.0 };
   vtkImageData* FieldSource = nullptr; // identity of the cached input (not owned)
+  vtkDataArray* FieldArray = nullptr;   // and of its array (not owned)
   vtkMTimeType FieldTime = 0;
   bool FieldNearest = false;
+  std::array<double, 6> FieldWholeBounds{};
   bool FieldValid = false;
   int FieldVersion = 0;
   vtkVolumeProperty* TransferSource = nullptr; // identity of the cached property (not owned)

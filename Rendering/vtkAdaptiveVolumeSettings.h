@@ -59,6 +59,17 @@ void PrintSettings(T* self, std::ostream& os, vtkIndent indent)
   os << indent << "MaxStep: " << s.MaxStep << " voxels\n";
   os << indent << "RiemannStep: " << s.RiemannStep << " voxels\n";
   os << indent << "MaxStepsPerRay: " << s.MaxStepsPerRay << "\n";
+  const double* b = self->GetWholeBounds();
+  os << indent << "WholeBounds: ";
+  if (b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5])
+  {
+    os << "(" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << ", " << b[4] << ", "
+       << b[5] << ")\n";
+  }
+  else
+  {
+    os << "(the input's)\n";
+  }
 }
 } // namespace avrvtk
 

@@ -152,11 +152,13 @@ struct Spending
 };
 
 // What the ray may have spent at t, where its transmittance is T: the budget, earned in part
-// with the length travelled and in part with the opacity gathered.
+// with the length travelled (a share of the whole dataset's ray length, so that bricks
+// composited in depth order add up to one budget: each brick's spending is scaled by the
+// transmittance in front of it) and in part with the opacity gathered.
 double earned(double budget, const Ray& ray, double t, double T)
 {
   return budget *
-    (AVR_LENGTH_SHARE * (t - ray.T0) / ray.Length() + (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
+    (AVR_LENGTH_SHARE * (t - ray.T0) / ray.BudgetLength + (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
 }
 
 // The blocks the index box [lo, hi] overlaps, as the GLSL reads them: at most two per axis (a

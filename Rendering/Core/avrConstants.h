@@ -9,7 +9,9 @@
 #define AVR_ALPHA_MAX 0.999
 
 // Rays stop when the transmittance falls below this fraction of the tolerance: what is left
-// behind can change no channel by more than that.
+// behind can change no channel by more than that. Over bricks composited in depth order it
+// holds too: a brick that stops leaves at most its transmittance, the bricks behind it are
+// scaled by that, so n bricks leave less than fraction * tolerance / (1 - fraction * tolerance).
 #define AVR_TERMINATION_FRACTION 0.25
 
 // Budget control: of the tolerance, the share its estimates may spend, the rest being margin

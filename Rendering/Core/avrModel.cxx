@@ -167,6 +167,7 @@ bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dv
   this->Origin = origin;
   this->Spacing = spacing;
   this->Nearest = nearest;
+  this->WholeSet = false;
   this->Scalars = std::move(scalars);
   for (int k = 0; k < 3; ++k)
   {
@@ -699,18 +700,12 @@ bool TransferFunction::HasUnseenBreakpoint(
 }
 
 //------------------------------------------------------------------------------
-bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& direction, Ray& ray)
+namespace
 {
-  ray = Ray{};
-  const double length = glm::length(direction);
-  if (!(length > 0.0) || !std::isfinite(length))
-  {
-    return false;
-  }
-  const glm::dvec3 d = direction / length;
-  const glm::dvec3 lo = volume.GetBoundsMin();
-  const glm::dvec3 hi = volume.GetBoundsMax();
-  double t0 = 0.0, t1 = Infinity;
+// Clips [t0, t1] of origin + t * d to the box [lo, hi]; false if nothing is left.
+bool clipToBox(const glm::dvec3& lo, const glm::dvec3& hi, const glm::dvec3& origin,
+  const glm::dvec3& d, double& t0, double& t1)
+{
   for (int k = 0; k < 3; ++k)
   {
     if (d[k] == 0.0)
@@ -730,7 +725,21 @@ bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& d
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
   }
-  if (!(t1 > t0))
+  return t1 > t0;
+}
+} // namespace
+
+bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& direction, Ray& ray)
+{
+  ray = Ray{};
+  const double length = glm::length(direction);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  const glm::dvec3 d = direction / length;
+  double t0 = 0.0, t1 = Infinity;
+  if (!clipToBox(volume.GetBoundsMin(), volume.GetBoundsMax(), origin, d, t0, t1))
   {
     return false;
   }
@@ -738,6 +747,15 @@ bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& d
   ray.Direction = d;
   ray.T0 = t0;
   ray.T1 = t1;
+  ray.BudgetLength = t1 - t0;
+  if (volume.HasWholeBounds())
+  {
+    double w0 = 0.0, w1 = Infinity;
+    if (clipToBox(volume.GetWholeBoundsMin(), volume.GetWholeBoundsMax(), origin, d, w0, w1))
+    {
+      ray.BudgetLength = std::max(ray.BudgetLength, w1 - w0);
+    }
+  }
   ray.IndexOrigin = volume.WorldToIndex(origin);
   ray.IndexDirection = d / volume.GetSpacing();
   return true;

@@ -76,6 +76,21 @@ public:
   glm::dvec3 GetBoundsMin() const { return this->BoundsMin; }
   glm::dvec3 GetBoundsMax() const { return this->BoundsMax; }
 
+  /// The box of the whole dataset when this volume is one brick of it (each rank of a
+  /// distributed render draws its own): the budget control then spreads its error budget over
+  /// the ray's length through the whole box, so that the bricks' errors, composited, add up to
+  /// at most the tolerance. Unset (the default, and after Set), the volume is the whole.
+  void SetWholeBounds(const glm::dvec3& lo, const glm::dvec3& hi)
+  {
+    this->WholeMin = lo;
+    this->WholeMax = hi;
+    this->WholeSet = true;
+  }
+  void ClearWholeBounds() { this->WholeSet = false; }
+  bool HasWholeBounds() const { return this->WholeSet; }
+  glm::dvec3 GetWholeBoundsMin() const { return this->WholeMin; }
+  glm::dvec3 GetWholeBoundsMax() const { return this->WholeMax; }
+
   /// Continuous index coordinates of a world point (point i sits at index i).
   glm::dvec3 WorldToIndex(const glm::dvec3& world) const
   {
@@ -111,6 +126,9 @@ private:
   glm::dvec3 Spacing{ 1.0 };
   glm::dvec3 BoundsMin{ 0.0 };
   glm::dvec3 BoundsMax{ 0.0 };
+  glm::dvec3 WholeMin{ 0.0 };
+  glm::dvec3 WholeMax{ 0.0 };
+  bool WholeSet = false;
   bool Nearest = false;
   ScalarArray Scalars;
   glm::ivec3 BlockCount{ 0 };
@@ -238,6 +256,9 @@ struct Ray
   glm::dvec3 Direction;
   double T0 = 0.0;
   double T1 = 0.0;
+  // The length the budget control spreads its error budget over: Length(), or the ray's
+  // length through the whole dataset when the volume is a brick of it.
+  double BudgetLength = 0.0;
   glm::dvec3 IndexOrigin;
   glm::dvec3 IndexDirection;
 

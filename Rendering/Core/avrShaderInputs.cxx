@@ -24,7 +24,8 @@ std::string ShaderDefines(const ShaderSwitches& s)
           << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
           << "#define AVR_NEAREST " << (s.Nearest ? 1 : 0) << "\n"
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
-          << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n";
+          << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n"
+          << "#define AVR_WHOLE_BOUNDS " << (s.WholeBounds ? 1 : 0) << "\n";
   if (s.IntegrationMethod != Method::Riemann)
   {
     defines << "#define AVR_COUPLED " << (s.IntegrationMethod == Method::Coupled ? 1 : 0) << "\n";
@@ -115,6 +116,9 @@ ShaderTables MakeShaderTables(
   t.VoxelSize = field.GetVoxelSize();
   t.Origin = field.GetOrigin();
   t.Spacing = field.GetSpacing();
+  const bool whole = field.HasWholeBounds();
+  t.WholeMin = field.WorldToIndex(whole ? field.GetWholeBoundsMin() : field.GetBoundsMin());
+  t.WholeMax = field.WorldToIndex(whole ? field.GetWholeBoundsMax() : field.GetBoundsMax());
   return t;
 }
 
@@ -182,6 +186,8 @@ std::vector<ShaderUniform> ShaderUniforms(
   return {
     f("avr_nearNormal", { float(normal.x), float(normal.y), float(normal.z) }),
     f("avr_nearOffsets", { float(nearOffset), float(nearOffset + vtkOffset) }),
+    f("avr_wholeMin", { float(t.WholeMin.x), float(t.WholeMin.y), float(t.WholeMin.z) }),
+    f("avr_wholeMax", { float(t.WholeMax.x), float(t.WholeMax.y), float(t.WholeMax.z) }),
     f("avr_tolerance", { static_cast<float>(std::max(s.Tolerance, ShaderMinTolerance)) }),
     f("avr_initialStep", { static_cast<float>(s.InitialStep) }),
     f("avr_minStep", { static_cast<float>(s.MinStep) }),

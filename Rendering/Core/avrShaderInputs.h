@@ -57,6 +57,7 @@ struct ShaderSwitches
   bool Nearest = false;
   bool ExactInterpolation = true;
   bool EvaluationOutput = false;
+  bool WholeBounds = false; // the field is a brick of a larger dataset (Volume::SetWholeBounds)
   int PieceSearchSteps = 1; // ShaderTables::PieceSearchSteps
 };
 
@@ -87,6 +88,9 @@ struct ShaderTables
   double VoxelSize = 1.0;
   glm::dvec3 Origin{ 0.0 };  // the field's first point, in data coordinates
   glm::dvec3 Spacing{ 1.0 };
+  // The whole dataset's box (the field's own where it is the whole), in index coordinates.
+  glm::dvec3 WholeMin{ 0.0 };
+  glm::dvec3 WholeMax{ 0.0 };
 };
 
 /// The camera's near plane in the volume's data coordinates, for where the shader's rays start.

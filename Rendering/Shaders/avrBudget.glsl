@@ -6,8 +6,6 @@
 // Coupled and Decoupled share this integrator: each sample gives tau and C at once, so that
 // the outer integral's steps are the inner integral's.
 
-const float AVR_INFINITY = 1e30;
-
 // What a segment of the ray absorbs and emits per unit transmittance at its start, from the
 // means of tau and C tau over its scalar run.
 struct avrSegment
@@ -134,10 +132,12 @@ avrSpending avrWith(avrSpending s, avrStep step, float T, float hidden)
 }
 
 // What the ray may have spent at t, where its transmittance is T: the budget, earned in part
-// with the length travelled and in part with the opacity gathered.
+// with the length travelled (a share of the whole dataset's ray length, so that bricks
+// composited in depth order add up to one budget: each brick's spending is scaled by the
+// transmittance in front of it) and in part with the opacity gathered.
 float avrEarned(float budget, avrRay ray, float t, float T)
 {
-  return budget * (AVR_LENGTH_SHARE * (t - ray.T0) / (ray.T1 - ray.T0) +
+  return budget * (AVR_LENGTH_SHARE * (t - ray.T0) / ray.BudgetLength +
     (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
 }
 

@@ -17,6 +17,8 @@
 // Float round-off of sums of halved steps, relative to the ray length (the C++ core's
 // StepRoundOff, for single precision: some 16 units in the last place of t).
 const float AVR_STEP_ROUND_OFF = 1e-6;
+// Where the C++ has infinity.
+const float AVR_INFINITY = 1e30;
 
 // Set by the mapper when VTK binds an already built program (vtkAdaptiveVolumeMapper::
 // SetIntegratorUniforms). avr_uniformsFrame is the frame they were set for; avr_frame (a
@@ -39,6 +41,10 @@ uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset
 // on it, .y on the farthest plane VTK may start the rays of a camera inside the volume at.
 uniform vec3 avr_nearNormal;
 uniform vec2 avr_nearOffsets;
+// With AVR_WHOLE_BOUNDS: the box of the whole dataset this volume is a brick of, in index
+// coordinates (avr::Volume::SetWholeBounds).
+uniform vec3 avr_wholeMin;
+uniform vec3 avr_wholeMax;
 // Min-max grid: per block of AVR_BLOCK_CELLS^3 cells, the scalar range, the bound on |grad s|
 // along a unit dataset length (AVR_NO_SLOPE_BOUND if none), and its kind (AVR_BLOCK_*).
 uniform sampler3D avr_blocks;
@@ -58,6 +64,9 @@ struct avrRay
   vec3 IndexDirection; // per unit dataset length
   float T0;
   float T1;
+  // The length the budget control spreads its error budget over: T1 - T0, or the ray's
+  // length through the whole dataset when the volume is a brick of it.
+  float BudgetLength;
 };
 
 struct avrSample
@@ -74,6 +83,28 @@ struct avrBlockRange
   float MaxSlope;
   float Kind; // the largest AVR_BLOCK_* of the blocks (AVR_BLOCK_SHARP: one holds a sharp knot)
 };
+
+// Clips [t0, t1] of the ray to the box [lo, hi] (index coordinates); false if nothing is left.
+bool avrClipToBox(vec3 lo, vec3 hi, avrRay ray, inout float t0, inout float t1)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    float d = ray.IndexDirection[k];
+    if (d == 0.0)
+    {
+      if (ray.IndexOrigin[k] < lo[k] || ray.IndexOrigin[k] > hi[k])
+      {
+        return false;
+      }
+      continue;
+    }
+    float a = (lo[k] - ray.IndexOrigin[k]) / d;
+    float b = (hi[k] - ray.IndexOrigin[k]) / d;
+    t0 = max(t0, min(a, b));
+    t1 = min(t1, max(a, b));
+  }
+  return t1 > t0;
+}
 
 // The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
 // plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
@@ -95,34 +126,30 @@ bool avrMakeRay(out avrRay ray)
   // A camera inside the volume: VTK starts its rays a little beyond the near plane, where it
   // clips the box; they start at the near plane, as the CPU path's do.
   float towards = dot(avr_nearNormal, ray.IndexDirection);
+  float tNear = -AVR_INFINITY;
   if (towards > 0.0)
   {
     float atOrigin = dot(avr_nearNormal, ray.IndexOrigin);
-    float tNear = (avr_nearOffsets.x - atOrigin) / towards;
+    tNear = (avr_nearOffsets.x - atOrigin) / towards;
     if (t0 > tNear && t0 <= (avr_nearOffsets.y - atOrigin) / towards)
     {
       t0 = tNear;
     }
   }
-  for (int k = 0; k < 3; ++k)
-  {
-    float d = ray.IndexDirection[k];
-    if (d == 0.0)
-    {
-      if (ray.IndexOrigin[k] < lo[k] || ray.IndexOrigin[k] > hi[k])
-      {
-        return false;
-      }
-      continue;
-    }
-    float a = (lo[k] - ray.IndexOrigin[k]) / d;
-    float b = (hi[k] - ray.IndexOrigin[k]) / d;
-    t0 = max(t0, min(a, b));
-    t1 = min(t1, max(a, b));
-  }
+  bool hit = avrClipToBox(lo, hi, ray, t0, t1);
   ray.T0 = t0;
   ray.T1 = t1;
-  return t1 > t0;
+  ray.BudgetLength = t1 - t0;
+#if AVR_WHOLE_BOUNDS
+  // From the near plane, where the CPU path's rays start, through the whole dataset's box.
+  float w0 = tNear;
+  float w1 = AVR_INFINITY;
+  if (avrClipToBox(avr_wholeMin, avr_wholeMax, ray, w0, w1))
+  {
+    ray.BudgetLength = max(ray.BudgetLength, w1 - w0);
+  }
+#endif
+  return hit;
 }
 
 vec3 avrIndexAt(avrRay ray, float t)

@@ -152,6 +152,23 @@ void ClosedForms()
     Check(e <= 1e-7, "constant field: reference", e, 1e-7);
   }
 
+  // A brick of a larger dataset spreads the budget over the ray's length through the whole box
+  // from the ray's origin (Volume::SetWholeBounds); Set makes the volume whole again.
+  {
+    Volume brick = MakeVolume(glm::ivec3(9, 9, 5), glm::dvec3(0.0, 0.0, 4.0), glm::dvec3(1.0),
+      [](const glm::dvec3&) { return 0.5; });
+    brick.SetWholeBounds(glm::dvec3(0.0), glm::dvec3(8.0));
+    for (const double z : { -2.0, 2.0 })
+    {
+      Ray ray;
+      MakeRay(brick, glm::dvec3(4.0, 4.0, z), glm::dvec3(0.0, 0.0, 1.0), ray);
+      const double whole = 8.0 - std::max(z, 0.0);
+      Check(std::abs(ray.Length() - 4.0) < 1e-12, "brick: the ray's own length", ray.Length(), 4.0);
+      Check(std::abs(ray.BudgetLength - whole) < 1e-12, "brick: the budget's length, the whole box's",
+        ray.BudgetLength, whole);
+    }
+  }
+
   // A linear ramp s = x / 63 with constant colour: int tau = L / (s1 - s0) [G(s1) - G(s0)],
   // G(s) = ((1 - a s) ln(1 - a s) + a s) / a for alpha(s) = a s, u = 1.
   {

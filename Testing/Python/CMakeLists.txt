@@ -1,6 +1,6 @@
 # Python tests run with Debian's interpreter (the one that owns python3-vtk9) and find the
 # wrapped package in the build tree. Each gets the baseline and temporary directories.
-foreach (test IN ITEMS TestAdaptiveVolumeMapper TestIntegratorAPI)
+foreach (test IN ITEMS TestAdaptiveVolumeMapper TestBricks TestIntegratorAPI)
   add_test(NAME AdaptiveVolumePython-${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
       "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline" "${CMAKE_BINARY_DIR}/Testing/Temporary")
