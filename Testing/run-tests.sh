@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: set up and build if needed, then run the whole suite with CTest
 # (rendering tests get an X server of their own: Xvfb, Mesa llvmpipe, stopped at the end), the
-# core's unit tests under the sanitizers (Testing/Sanitizers), then the Python package's tests
-# on VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh).
+# core's unit tests under the sanitizers (Testing/Sanitizers), the Python package's tests on
+# VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh), then the ParaView plugin's
+# (Testing/ParaView/run-paraview-tests.sh: pvbatch on 1 and 2 ranks, pvserver and pvpython).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
 source "$avr_root/Module/xvfb.sh"
@@ -14,3 +15,4 @@ avr_sanitized="$avr_build/sanitizers"
 cmake --build "$avr_sanitized" -- -j2
 (cd "$avr_sanitized" && ctest --output-on-failure)
 bash "$avr_root/Testing/Python/run-pypi-tests.sh"
+bash "$avr_root/Testing/ParaView/run-paraview-tests.sh"

@@ -1,0 +1,4 @@
+vtk_module_add_module(AdaptiveVolumeRepresentation
+  CLASSES vtkAdaptiveVolumeRepresentation)
+paraview_add_server_manager_xmls(
+  XMLS AdaptiveVolumeRepresentation.xml)

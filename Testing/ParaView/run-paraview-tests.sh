@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The ParaView plugin's tests, on an X server of their own (Debian's ParaView renders through X
+# only): sets up and builds the VTK module and the plugin if needed, then
+#   - the CPU reference of the scene (avr_pvreference.py, on Debian's VTK);
+#   - the plugin's checks in pvbatch (avr_pvchecks.py);
+#   - the scene drawn by pvbatch on 1 rank and on 2 (MPI), and by a 2-rank pvserver for a
+#     pvpython client on localhost (avr_pvrender.py);
+#   - each image against the reference at each tolerance (>= 99.9% of covered pixels within
+#     eps + 1/255), and the client's image against the 2-rank pvbatch one (within 1/255).
+# Called by Testing/run-tests.sh; runs alone too.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../../Module/setup.sh"
+source "$avr_root/ParaView/setup.sh"
+source "$avr_root/Module/xvfb.sh"
+here="$avr_root/Testing/ParaView"
+work="$avr_build/Testing/Temporary/paraview"
+rm -rf "$work"
+mkdir -p "$work"
+debian() { PYTHONPATH="$avr_build/lib/python3/dist-packages" /usr/bin/python3 "$@"; }
+paraview() { PYTHONPATH="$avr_pv_pythonpath" "$@"; }
+mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
+render=("$here/avr_pvrender.py" "$avr_pv_plugin" "$work")
+
+debian "$here/avr_pvreference.py" prepare "$work"
+echo "-- pvbatch: the plugin's checks"
+paraview pvbatch "$here/avr_pvchecks.py" "$avr_pv_plugin" "$work"
+echo "-- pvbatch, 1 rank"
+paraview pvbatch "${render[@]}" "$work/pvbatch-1" --ranks 1
+echo "-- pvbatch, 2 ranks (MPI)"
+paraview "${mpi[@]}" pvbatch "${render[@]}" "$work/pvbatch-2" --ranks 2
+
+echo "-- pvserver, 2 ranks (MPI), and a pvpython client on localhost"
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
+paraview "${mpi[@]}" pvserver --force-offscreen-rendering --server-port="$port" \
+  > "$work/pvserver.log" 2>&1 &
+server=$!
+trap 'kill "$server" 2>/dev/null || true; avr_stop_xvfb' EXIT
+for _ in $(seq 300); do
+  grep -q "Accepting connection" "$work/pvserver.log" && break
+  sleep 0.1
+done
+paraview "${avr_pv_pvpython[@]}" "${render[@]}" "$work/pvserver-2" --connect "$port" --ranks 2
+wait "$server" # it stops when its client leaves
+
+failed=0
+for eps in 0.01 0.005; do
+  for image in pvbatch-1 pvbatch-2 pvserver-2; do
+    debian "$here/avr_pvreference.py" compare "$work" "$eps" "$work/$image-$eps.png" || failed=1
+  done
+  debian "$here/avr_pvreference.py" same "$work/pvbatch-2-$eps.png" "$work/pvserver-2-$eps.png" ||
+    failed=1
+done
+exit "$failed"
