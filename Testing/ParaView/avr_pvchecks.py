@@ -1,11 +1,13 @@
 """The plugin in pvbatch (one rank): the representation offered for image data only, drawn by
 the project's mapper, its defaults the mapper's own, a uniform changed without a shader
 rebuild, and the inputs the integrator does not model drawn by the stock ray caster with the
-reason. Run as: pvbatch avr_pvchecks.py PLUGIN DIR (DIR as avr_pvreference.py prepare makes)."""
+reason, and a partitioned dataset drawn by nothing. Run as: pvbatch avr_pvchecks.py PLUGIN DIR (DIR as avr_pvreference.py prepare makes)."""
+import builtins
 import os
 import sys
 
-from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, Show, Sphere,
+from vtkmodules.vtkIOImage import vtkPNGReader
+from paraview.simple import (LoadPlugin, ProgrammableSource, Render, Show, Sphere,
                              XMLImageDataReader)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -16,6 +18,11 @@ import avr_pvscene as scene  # noqa: E402
 SETTINGS = ("IntegrationMethod", "ErrorControl", "Tolerance", "InitialStep", "MinStep",
             "MaxStep", "RiemannStep", "RiemannPlacement", "MaxStepsPerRay")
 FAILURES = []
+PARTITIONED = """from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
+wavelet = vtkRTAnalyticSource()
+wavelet.Update()
+self.GetOutput().SetPartition(0, wavelet.GetOutput())
+"""
 
 
 def check(ok, what):
@@ -81,6 +88,22 @@ def main(plugin, directory):
         check(info(bad, "FallbackReason") == reason,
               "%s falls back to the stock ray caster: %r" % (name, info(bad, "FallbackReason")))
         bad.Visibility = 0
+
+    # A partitioned dataset: ParaView's own warning (its image volume representation draws
+    # those with its multi-block mapper only), an empty image, no crash.
+    source = ProgrammableSource(OutputDataSetType="vtkPartitionedDataSet", Script=PARTITIONED)
+    partitioned = Show(source, view)
+    partitioned.SetRepresentationType("Adaptive Volume")
+    partitioned.ColorArrayName = ["POINTS", "RTData"]
+    path = os.path.join(directory, "partitioned.png")
+    avr_pvrender.save(view, path)
+    png = vtkPNGReader()
+    png.SetFileName(path)
+    png.Update()
+    # builtins': LoadPlugin(ns=globals()) puts ParaView's array functions, max among them, here.
+    brightest = builtins.max(png.GetOutput().GetPointData().GetScalars().GetRange(c)[1]
+                             for c in range(3))
+    check(brightest == 0, "a partitioned dataset draws nothing (brightest %g)" % brightest)
 
 
 if __name__ == "__main__":
