@@ -38,26 +38,48 @@
         </EnumerationDomain>
         <Documentation>Budget: every ray within Tolerance of the exact integral. Paper: the
           published scheme, for reproduction (it does not keep the tolerance on thin
-          features); its two tunings are (Initial, Min, Max Step) = (0.5, 0.1, 2) and
-          (0.5, 0.4, 4).</Documentation>
+          features); Step Tuning gives its two settings of the steps.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
                             default_values="0.005">
         <Documentation>The largest error of a pixel's colour and opacity, in [0, 1] units.
           A uniform: changing it re-renders without recompiling.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="StepTuning" label="Step Tuning" command="SetStepTuning"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Custom" />
+          <Entry value="1" text="Paper, CPU" />
+          <Entry value="2" text="Paper, GPU" />
+        </EnumerationDomain>
+        <Documentation>The steps (h0, h_min, h_max): Custom, as set below, or the paper's CPU
+          or GPU tuning (Rendering/Core/avrIntegrator.h), which replace them while
+          chosen.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="InitialStep" label="Initial Step (h0)"
                             command="SetInitialStep" number_of_elements="1"
                             default_values="0.5">
         <Documentation>The first step of each ray, in voxels.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="StepTuning" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinStep" label="Min Step (h_min)" command="SetMinStep"
                             number_of_elements="1" default_values="0.1">
         <Documentation>The smallest step, in voxels.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="StepTuning" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxStep" label="Max Step (h_max)" command="SetMaxStep"
                             number_of_elements="1" default_values="3">
         <Documentation>The largest step, in voxels.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="StepTuning" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RiemannStep" label="Riemann Step" command="SetRiemannStep"
                             number_of_elements="1" default_values="0.5">
@@ -130,6 +152,7 @@
             <Property name="IntegrationMethod" />
             <Property name="ErrorControl" />
             <Property name="Tolerance" />
+            <Property name="StepTuning" />
             <Property name="InitialStep" />
             <Property name="MinStep" />
             <Property name="MaxStep" />

@@ -1,5 +1,6 @@
 #include "vtkAdaptiveVolumeRepresentation.h"
 
+#include "avrIntegrator.h"
 #include "vtkAdaptiveVolumeMapper.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -32,6 +33,10 @@ vtkAdaptiveVolumeRepresentation::vtkAdaptiveVolumeRepresentation()
       static_cast<vtkShaderProgram*>(program)->GetHandle();
   });
   this->VolumeMapper->AddObserver(vtkCommand::UpdateShaderEvent, grab);
+  vtkAdaptiveVolumeMapper* mapper = AdaptiveMapper(this->VolumeMapper);
+  this->CustomSteps[0] = mapper->GetInitialStep();
+  this->CustomSteps[1] = mapper->GetMinStep();
+  this->CustomSteps[2] = mapper->GetMaxStep();
 }
 
 //------------------------------------------------------------------------------
@@ -51,12 +56,52 @@ avrForwardSetting(IntegrationMethod, int);
 avrForwardSetting(ErrorControl, int);
 avrForwardSetting(RiemannPlacement, int);
 avrForwardSetting(Tolerance, double);
-avrForwardSetting(InitialStep, double);
-avrForwardSetting(MinStep, double);
-avrForwardSetting(MaxStep, double);
 avrForwardSetting(RiemannStep, double);
 avrForwardSetting(MaxStepsPerRay, int);
 #undef avrForwardSetting
+
+// The steps are kept as set, and reach the mapper through the tuning.
+#define avrStepSetting(name, index)                                                            \
+  void vtkAdaptiveVolumeRepresentation::Set##name(double value)                                \
+  {                                                                                            \
+    this->CustomSteps[index] = value;                                                          \
+    this->ApplySteps();                                                                        \
+  }                                                                                            \
+  double vtkAdaptiveVolumeRepresentation::Get##name()                                          \
+  {                                                                                            \
+    return AdaptiveMapper(this->VolumeMapper)->Get##name();                                    \
+  }
+avrStepSetting(InitialStep, 0);
+avrStepSetting(MinStep, 1);
+avrStepSetting(MaxStep, 2);
+#undef avrStepSetting
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeRepresentation::SetStepTuning(int tuning)
+{
+  if (tuning < CUSTOM_STEPS || tuning > PAPER_GPU_STEPS)
+  {
+    vtkErrorMacro(<< "StepTuning " << tuning << " is none of CUSTOM_STEPS, PAPER_CPU_STEPS, "
+                  << "PAPER_GPU_STEPS.");
+    return;
+  }
+  this->StepTuning = tuning;
+  this->ApplySteps();
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeRepresentation::ApplySteps()
+{
+  const avr::StepTuning custom{ this->CustomSteps[0], this->CustomSteps[1],
+    this->CustomSteps[2] };
+  const avr::StepTuning& steps = this->StepTuning == PAPER_CPU_STEPS ? avr::PaperCpuTuning
+    : this->StepTuning == PAPER_GPU_STEPS                            ? avr::PaperGpuTuning
+                                                                     : custom;
+  vtkAdaptiveVolumeMapper* mapper = AdaptiveMapper(this->VolumeMapper);
+  mapper->SetInitialStep(steps.InitialStep);
+  mapper->SetMinStep(steps.MinStep);
+  mapper->SetMaxStep(steps.MaxStep);
+}
 
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeRepresentation::GetMapperClassName()
@@ -100,6 +145,9 @@ void vtkAdaptiveVolumeRepresentation::UpdateMapperParameters()
 void vtkAdaptiveVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "StepTuning: " << this->StepTuning << "\n";
+  os << indent << "CustomSteps: " << this->CustomSteps[0] << ", " << this->CustomSteps[1] << ", "
+     << this->CustomSteps[2] << " voxels\n";
   os << indent << "Mapper:\n";
   this->VolumeMapper->PrintSelf(os, indent.GetNextIndent());
 }

@@ -54,6 +54,21 @@ public:
   int GetMaxStepsPerRay();
   ///@}
 
+  enum StepTunings
+  {
+    CUSTOM_STEPS = 0, // InitialStep, MinStep and MaxStep as set (the default)
+    PAPER_CPU_STEPS,  // the paper's CPU tuning of (h0, h_min, h_max)
+    PAPER_GPU_STEPS   // and its GPU one
+  };
+  ///@{
+  /**
+   * Which steps the mapper gets: those set above (CUSTOM_STEPS, the default) or one of the
+   * paper's two tunings, which replace them while chosen.
+   */
+  void SetStepTuning(int tuning);
+  vtkGetMacro(StepTuning, int);
+  ///@}
+
   /**
    * The mapper's class name ("vtkAdaptiveVolumeMapper"), and why its last render fell back to
    * the stock ray caster (empty when it did not): for tests and the panel's information.
@@ -74,6 +89,11 @@ protected:
   void UpdateMapperParameters() override;
 
   int ShaderProgramHandle = 0;
+  int StepTuning = CUSTOM_STEPS;
+  double CustomSteps[3] = { 0, 0, 0 }; // InitialStep, MinStep, MaxStep as set
+
+  // The steps of the tuning chosen, to the mapper.
+  void ApplySteps();
 
 private:
   vtkAdaptiveVolumeRepresentation(const vtkAdaptiveVolumeRepresentation&) = delete;

@@ -51,6 +51,17 @@ struct Settings
   int MaxStepsPerRay = 1000000;
 };
 
+/// Steps (h0, h_min, h_max) in voxel units, and the paper's two tunings of them for the PAPER
+/// control, for reproduction: its CPU setting and its GPU one.
+struct StepTuning
+{
+  double InitialStep;
+  double MinStep;
+  double MaxStep;
+};
+constexpr StepTuning PaperCpuTuning{ 0.5, 0.1, 2.0 };
+constexpr StepTuning PaperGpuTuning{ 0.5, 0.4, 4.0 };
+
 /// The names the VTK classes print and return for the enumerations.
 const char* MethodName(Method method);
 const char* ErrorControlName(ErrorControl control);

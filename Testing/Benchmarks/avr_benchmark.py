@@ -59,7 +59,9 @@ import avr_benchmark_report as report
 RIEMANN_STEPS = (4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.025)
 TOLERANCES = (0.01, 0.005, 0.001)
 # (h0, h_min, h_max) in voxels: the paper's CPU setting and its GPU tuning, under the paper
-# control; the budget control runs at the classes' defaults ("default", set below).
+# control (the core's avr::PaperCpuTuning and PaperGpuTuning, which the Python package does not
+# expose: written again here); the budget control runs at the classes' defaults ("default",
+# set below).
 TUNINGS = {"cpu": (0.5, 0.1, 2.0), "gpu": (0.5, 0.4, 4.0)}
 PAPER_TUNINGS = tuple(TUNINGS)
 BASELINE_STEP = 0.1  # every time is also a ratio to Riemann at this step on the same path

@@ -72,6 +72,15 @@ def main(plugin, directory):
     check(handle != 0 and info(display, "ShaderProgramHandle") == handle,
           "a new tolerance re-renders with the same shader program (%d)" % handle)
     check(abs(info(display, "ToleranceInfo") - 0.05) < 1e-12, "the tolerance reached the mapper")
+    display.StepTuning = "Paper, GPU"
+    Render(view)
+    steps = [info(display, name + "Info") for name in ("InitialStep", "MinStep", "MaxStep")]
+    check(steps == [0.5, 0.4, 4.0], "the paper's GPU tuning gives the mapper its steps %s" % steps)
+    display.StepTuning = "Custom"
+    Render(view)
+    steps = [info(display, name + "Info") for name in ("InitialStep", "MinStep", "MaxStep")]
+    check(steps == [display.GetPropertyValue(name) for name in (
+        "InitialStep", "MinStep", "MaxStep")], "Custom gives it the panel's steps again %s" % steps)
     display.IntegrationMethod = "Decoupled"
     Render(view)
     check(info(display, "ShaderProgramHandle") != handle,
