@@ -5,6 +5,7 @@
 #   - the plugin's checks in pvbatch (avr_pvchecks.py);
 #   - the scene drawn by pvbatch on 1 rank and on 2 (MPI), and by a 2-rank pvserver for a
 #     pvpython client on localhost (avr_pvrender.py);
+#   - a pvserver without the plugin: not offered to a client that has it (avr_pvmissing.py);
 #   - each image against the reference at each tolerance (>= 99.9% of covered pixels within
 #     eps + 1/255), and the client's image against the 2-rank pvbatch one (within 1/255).
 # Called by Testing/run-tests.sh; runs alone too.
@@ -29,18 +30,29 @@ paraview pvbatch "${render[@]}" "$work/pvbatch-1" --ranks 1
 echo "-- pvbatch, 2 ranks (MPI)"
 paraview "${mpi[@]}" pvbatch "${render[@]}" "$work/pvbatch-2" --ranks 2
 
-echo "-- pvserver, 2 ranks (MPI), and a pvpython client on localhost"
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
-paraview "${mpi[@]}" pvserver --force-offscreen-rendering --server-port="$port" \
-  > "$work/pvserver.log" 2>&1 &
-server=$!
+# start_server LOG [LAUNCHER...]: a pvserver on a free localhost port (in $port, its pid in
+# $server), once it accepts connections; it stops when its client leaves.
+server=""
 trap 'kill "$server" 2>/dev/null || true; avr_stop_xvfb' EXIT
-for _ in $(seq 300); do
-  grep -q "Accepting connection" "$work/pvserver.log" && break
-  sleep 0.1
-done
+start_server() {
+  local log=$1
+  shift
+  port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
+  paraview "$@" pvserver --force-offscreen-rendering --server-port="$port" > "$log" 2>&1 &
+  server=$!
+  for _ in $(seq 300); do
+    grep -q "Accepting connection" "$log" && return
+    sleep 0.1
+  done
+}
+echo "-- pvserver, 2 ranks (MPI), and a pvpython client on localhost"
+start_server "$work/pvserver.log" "${mpi[@]}"
 paraview "${avr_pv_pvpython[@]}" "${render[@]}" "$work/pvserver-2" --connect "$port" --ranks 2
-wait "$server" # it stops when its client leaves
+wait "$server"
+echo "-- pvserver without the plugin, a pvpython client with it"
+start_server "$work/pvserver-missing.log"
+paraview "${avr_pv_pvpython[@]}" "$here/avr_pvmissing.py" "$avr_pv_plugin" "$port"
+wait "$server"
 
 failed=0
 for eps in 0.01 0.005; do
