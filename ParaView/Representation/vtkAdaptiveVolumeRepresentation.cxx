@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
 #include "vtkShaderProgram.h"
 
 #include <algorithm>
@@ -139,6 +140,15 @@ void vtkAdaptiveVolumeRepresentation::UpdateMapperParameters()
     }
   }
   AdaptiveMapper(this->VolumeMapper)->SetWholeBounds(bounds);
+
+  vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  if (view && view->GetUseFXAA() && !this->WarnedFXAA)
+  {
+    vtkWarningMacro(<< "The view's FXAA anti-aliasing filters the image after integration, "
+                       "by more than the tolerance along edges (0.2 measured): turn it off "
+                       "(the view's UseFXAA) to keep the tolerance.");
+  }
+  this->WarnedFXAA = this->WarnedFXAA || (view && view->GetUseFXAA());
 }
 
 //------------------------------------------------------------------------------

@@ -14,6 +14,9 @@
  * the bricks' errors add up to at most Tolerance. The bricks of ParaView's ghost-free pieces
  * share their boundary points, so trilinear interpolation needs nothing across a seam.
  *
+ * A view with FXAA on (ParaView's default on Debian) filters the image along every edge after
+ * integration, by more than the tolerance: the representation warns once.
+ *
  * @sa vtkAdaptiveVolumeMapper vtkImageVolumeRepresentation
  */
 #ifndef vtkAdaptiveVolumeRepresentation_h
@@ -90,6 +93,7 @@ protected:
 
   int ShaderProgramHandle = 0;
   int StepTuning = CUSTOM_STEPS;
+  bool WarnedFXAA = false; // the view's anti-aliasing, said once
   double CustomSteps[3] = { 0, 0, 0 }; // InitialStep, MinStep, MaxStep as set
 
   // The steps of the tuning chosen, to the mapper.
