@@ -13,8 +13,9 @@ settings are reported and the last valid ones kept.
 import os
 
 import numpy as np
-from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkOutputWindow, vtkWeakReference
-from vtkmodules.vtkRenderingCore import vtkRenderer
+from vtkmodules.vtkCommonCore import (VTK_FLOAT, reference, vtkCommand, vtkOutputWindow,
+                                      vtkWeakReference)
+from vtkmodules.vtkRenderingCore import vtkAbstractMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
@@ -181,15 +182,24 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
 
     # --- one frame -------------------------------------------------------------------------
 
+    def _selected_scalars(self, image):
+        """The array of image this mapper draws, as the superclass selects it (ScalarMode,
+        ArrayName or ArrayId), and whether it is cell data."""
+        cells = reference(0)
+        scalars = vtkAbstractMapper.GetScalars(image, self.GetScalarMode(),
+                                               self.GetArrayAccessMode(), self.GetArrayId(),
+                                               self.GetArrayName(), cells)
+        return scalars, int(cells) != 0
+
     def _fallback_reason(self, volume, image):
         """What the integrator does not model, as the compiled mapper says it."""
         prop = volume.GetProperty()
-        scalars = image.GetPointData().GetScalars() if image is not None else None
         if image is None or not image.IsA("vtkImageData"):
             return "input that is not image data"
+        scalars, cells = self._selected_scalars(image)
         if self.GetBlendMode() != self.COMPOSITE_BLEND:
             return "a blend mode other than composite"
-        if scalars is None or scalars.GetNumberOfComponents() != 1:
+        if scalars is None or cells or scalars.GetNumberOfComponents() != 1:
             return "input that is not one component of point scalars"
         if prop.GetShade(0):
             return "shading"
@@ -248,7 +258,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     def _update_scene(self, volume, image, window):
         """The core's shader tables, rebuilt when the input or the property change."""
         prop = volume.GetProperty()
-        if self._cache.update(image, prop):
+        if self._cache.update(image, prop, self._selected_scalars(image)[0]):
             self._scene = _core.ShaderScene(self._cache.scene, self._cache.range,
                                             self._cache.texel_unit,
                                             prop.GetScalarOpacityUnitDistance(0))

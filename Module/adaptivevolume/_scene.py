@@ -13,11 +13,10 @@ TEXEL_UNITS = {np.dtype(np.uint8): _core.UNSIGNED_BYTE_TEXEL_UNIT,
                np.dtype(np.int8): _core.SIGNED_BYTE_TEXEL_UNIT}
 
 
-def read_field(image):
+def read_field(image, scalars):
     """(scalars (nz, ny, nx) in their own type, origin, spacing, range, texel unit) of a
-    vtkImageData; raises ValueError with the compiled module's messages on what it cannot
-    integrate."""
-    scalars = image.GetPointData().GetScalars()
+    vtkImageData and its point array scalars (None if it has none); raises ValueError with
+    the compiled module's messages on what it cannot integrate."""
     dims = image.GetDimensions()
     if image.GetNumberOfPoints() == 0 or min(dims) < 1:
         raise ValueError("The input's extent is empty.")
@@ -89,12 +88,16 @@ class SceneCache:
         self.range = None
         self.texel_unit = 0.0
 
-    def update(self, image, prop):
+    def update(self, image, prop, scalars=None):
+        """scalars: the point array to integrate (default: the image's active scalars)."""
         if image is None:
             raise ValueError("No input image data.")
-        key = (id(image), image.GetMTime(), id(prop), prop.GetMTime(), nearest(prop))
+        if scalars is None:
+            scalars = image.GetPointData().GetScalars()
+        key = (id(image), image.GetMTime(), id(scalars), id(prop), prop.GetMTime(),
+               nearest(prop))
         if key != self._key:
-            values, origin, spacing, self.range, self.texel_unit = read_field(image)
+            values, origin, spacing, self.range, self.texel_unit = read_field(image, scalars)
             opacity, clamp_opacity, color, clamp_color, unit = read_transfer(prop)
             self.scene = _core.ImageScene(values, origin, spacing, nearest(prop), opacity,
                                           clamp_opacity, color, clamp_color, unit)

@@ -21,6 +21,7 @@ from vtkmodules.vtkCommonCore import (VTK_OBJECT, vtkCommand, vtkFileOutputWindo
                                       vtkOutputWindow, vtkVersion, vtkWeakReference)
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
+from vtkmodules.util import numpy_support
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOImage import vtkNIFTIImageReader
@@ -304,6 +305,63 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertEqual(truncated, 0)
         self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
                             - 1.0), 0.1)
+
+    def test_11_selected_array(self):
+        """The mapper integrates the array its superclass selects (SelectScalarArray and
+        ScalarMode, as ParaView names it), not the active scalars: against the CPU reference
+        of the same array made active; cell data falls back with the reason."""
+        pixels = 48
+        data = adaptivevolume.marschner_lobb(24)
+        active = data.GetPointData().GetScalars()
+        squared = numpy_to_vtk(np.asarray(numpy_support.vtk_to_numpy(active)) ** 2, deep=1)
+        squared.SetName("Squared")
+        data.GetPointData().AddArray(squared)
+        prop, mapper, volume = adaptive_volume(data, "MarschnerLobbSpike")
+        mapper.SelectScalarArray("Squared")
+        mapper.SetScalarModeToUsePointFieldData()
+        renderer = vtkRenderer()
+        renderer.AddVolume(volume)
+        self.window.RemoveRenderer(self.renderer)
+        self.window.AddRenderer(renderer)
+        self.window.SetSize(pixels, pixels)
+
+        def restore():
+            self.window.RemoveRenderer(renderer)
+            self.window.AddRenderer(self.renderer)
+            self.window.SetSize(200, 200)
+        self.addCleanup(restore)
+        renderer.ResetCamera()
+        renderer.GetActiveCamera().Azimuth(30.0)
+        renderer.ResetCameraClippingRange()
+        image, _, _ = adaptivevolume.capture_float(renderer, mapper)
+        as_active = vtkImageData()
+        as_active.ShallowCopy(data)
+        as_active.GetPointData().SetScalars(squared)
+        reference, counted, _ = adaptivevolume.integrate_image(
+            as_active, prop, renderer.GetActiveCamera(), pixels, pixels,
+            IntegrationMethod=REFERENCE)
+        other, _, _ = adaptivevolume.integrate_image(
+            data, prop, renderer.GetActiveCamera(), pixels, pixels, IntegrationMethod=REFERENCE)
+        covered = counted > 0
+        result = adaptivevolume.compare(image, reference, 0.005 + FLOAT_FLOOR, covered)
+        print("selected array: %.2f%% of covered pixels within eps + %g of its reference; the "
+              "active array's differs by up to %.3f" % (
+                  100 * (1 - max(result["above"])), FLOAT_FLOOR,
+                  np.abs(other - reference)[covered].max()))
+        self.assertEqual(mapper.GetFallbackReason(), "")
+        self.assertLessEqual(max(result["above"]), 0.001)
+        self.assertGreater(np.abs(other - reference)[covered].max(), 0.05)
+        cells = vtkImageData()
+        cells.ShallowCopy(data)
+        values = numpy_to_vtk(np.full(cells.GetNumberOfCells(), 0.5), deep=1)
+        values.SetName("Cells")
+        cells.GetCellData().AddArray(values)
+        mapper.SetInputData(cells)
+        mapper.SelectScalarArray("Cells")
+        mapper.SetScalarModeToUseCellFieldData()
+        self.window.Render()
+        self.assertEqual(mapper.GetFallbackReason(),
+                         "input that is not one component of point scalars")
 
     def test_8_lifetime(self):
         """A mapper whose Python references are all dropped still integrates (VTK keeps the
