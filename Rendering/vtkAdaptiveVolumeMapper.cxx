@@ -119,7 +119,10 @@ vtkDataArray* vtkAdaptiveVolumeMapper::SelectedScalars(vtkImageData* image, bool
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  *cells = cellFlag != 0;
+  if (cells)
+  {
+    *cells = cellFlag != 0;
+  }
   return scalars;
 }
 
@@ -176,8 +179,7 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   vtkInternals& in = *this->Internals;
   vtkVolumeProperty* property = vol->GetProperty();
   const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  bool cells = false;
-  if (!in.Model.UpdateField(in.Integrated, this->SelectedScalars(in.Integrated, &cells), nearest,
+  if (!in.Model.UpdateField(in.Integrated, this->SelectedScalars(in.Integrated), nearest,
         this->WholeBounds, this) ||
     !in.Model.UpdateTransfer(property, this))
   {

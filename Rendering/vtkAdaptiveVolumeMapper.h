@@ -209,8 +209,8 @@ private:
   void operator=(const vtkAdaptiveVolumeMapper&) = delete;
 
   // The array of \p image this mapper draws, as the superclass selects it (ScalarMode,
-  // ArrayName or ArrayId), and whether it is cell data.
-  vtkDataArray* SelectedScalars(vtkImageData* image, bool* cells);
+  // ArrayName or ArrayId), and (if \p cells is given) whether it is cell data.
+  vtkDataArray* SelectedScalars(vtkImageData* image, bool* cells = nullptr);
   // What this integrator cannot render; empty if it can.
   std::string FindFallbackReason(vtkRenderer* ren, vtkVolume* vol);
   // GPURender for the input the superclass holds (a single slice made a slab).

@@ -1,5 +1,7 @@
 #include "vtkAdaptiveVolumeModel.h"
 
+#include "vtkAdaptiveVolumeSettings.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -54,8 +56,7 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scal
 {
   std::array<double, 6> whole{};
   std::copy(wholeBounds, wholeBounds + 6, whole.begin());
-  const bool hasWhole =
-    whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5];
+  const bool hasWhole = avrvtk::IsBox(wholeBounds);
   // The whole dataset's box changes no sample: the field is kept, its users refresh.
   auto applyWhole = [&]() {
     if (hasWhole)

@@ -13,6 +13,13 @@
 
 namespace avrvtk
 {
+/// Whether (xmin, xmax, ymin, ymax, zmin, zmax) is a box: WholeBounds' "empty" is a min above
+/// its max.
+inline bool IsBox(const double b[6])
+{
+  return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
+}
+
 /// The core's defaults (lengths in voxel units, which the core's defaults are).
 template <class T>
 void SetDefaults(T* self)
@@ -61,7 +68,7 @@ void PrintSettings(T* self, std::ostream& os, vtkIndent indent)
   os << indent << "MaxStepsPerRay: " << s.MaxStepsPerRay << "\n";
   const double* b = self->GetWholeBounds();
   os << indent << "WholeBounds: ";
-  if (b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5])
+  if (IsBox(b))
   {
     os << "(" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << ", " << b[4] << ", "
        << b[5] << ")\n";

@@ -147,8 +147,8 @@ void vtkAdaptiveVolumeRepresentation::UpdateMapperParameters()
     vtkWarningMacro(<< "The view's FXAA anti-aliasing filters the image after integration, "
                        "by more than the tolerance along edges (0.2 measured): turn it off "
                        "(the view's UseFXAA) to keep the tolerance.");
+    this->WarnedFXAA = true;
   }
-  this->WarnedFXAA = this->WarnedFXAA || (view && view->GetUseFXAA());
 }
 
 //------------------------------------------------------------------------------
