@@ -15,16 +15,15 @@
 #include "avrRiemannFS.h"
 
 #include "vtkCamera.h"
-#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLUniforms.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkUniforms.h"
@@ -35,14 +34,16 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <vector>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
 namespace
 {
-// VTK's template tags the GLSL goes into: the declarations after computeRayDirection() (so
-// after computeOpacity and computeColor), the integration in place of the per-sample
-// compositing inside the marching loop.
+// VTK's template tags the GLSL goes into: the custom uniforms' declarations (VTK's less ours),
+// the declarations after computeRayDirection() (so after computeOpacity and computeColor), the
+// integration in place of the per-sample compositing inside the marching loop.
+const char* const CustomUniformsTag = "//VTK::CustomUniforms::Dec";
 const char* const DeclarationTag = "//VTK::ComputeRayDirection::Dec";
 const char* const ImplementationTag = "//VTK::Shading::Impl";
 } // namespace
@@ -59,11 +60,10 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;               // the switches of what is installed there
+  std::string CustomDeclarations;          // and the other custom uniforms declared there
+  std::vector<std::string> UniformNames;   // ours among its custom uniforms
   std::string ToleranceWarning;            // the last one given (once per tolerance)
   std::string PrecisionWarning;            // likewise, once per input
-  bool Active = false;                     // this frame renders with our GLSL
-  bool UniformsSet = false;                // the bound program got our uniforms this pass
-  int Frame = 0;                           // counts GPURender calls: see avr_frame
   vtkSmartPointer<vtkImageData> Slab; // a single-slice input made two points thick
   vtkImageData* SlabSource = nullptr;  // identity of the input it copies (not owned)
   vtkTimeStamp SlabTime;
@@ -79,8 +79,6 @@ vtkAdaptiveVolumeMapper::vtkAdaptiveVolumeMapper()
   // it must not follow the interaction or the spacing on its own.
   this->AutoAdjustSampleDistances = 0;
   this->LockSampleDistanceToInputSpacing = 0;
-  this->AddObserver(
-    vtkCommand::UpdateShaderEvent, this, &vtkAdaptiveVolumeMapper::SetIntegratorUniforms);
 }
 
 //------------------------------------------------------------------------------
@@ -246,7 +244,12 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   switches.WholeBounds = in.Model.GetField().HasWholeBounds();
   switches.PieceSearchSteps = in.Tables.PieceSearchSteps;
   const std::string defines = avr::ShaderDefines(switches);
-  if (in.ShaderVolume == vol && in.ShaderDefines == defines)
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  vtkOpenGLUniforms* uniforms =
+    vtkOpenGLUniforms::SafeDownCast(shaderProperty->GetFragmentCustomUniforms());
+  const std::string custom =
+    avr::ShaderCustomDeclarations(uniforms ? uniforms->GetDeclarations() : std::string());
+  if (in.ShaderVolume == vol && in.ShaderDefines == defines && in.CustomDeclarations == custom)
   {
     return; // unchanged: no rebuild
   }
@@ -256,14 +259,15 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   {
     this->RemoveShader(in.ShaderVolume);
   }
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   // Applied before VTK's substitutions: the declaration tag stays first so that VTK's own
   // code for it still precedes ours; the implementation tag is replaced outright.
   shaderProperty->AddFragmentShaderReplacement(
     DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
   shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
+  shaderProperty->AddFragmentShaderReplacement(CustomUniformsTag, true, custom, false);
   in.ShaderVolume = vol;
   in.ShaderDefines = defines;
+  in.CustomDeclarations = custom;
 }
 
 //------------------------------------------------------------------------------
@@ -272,10 +276,19 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
   vtkInternals& in = *this->Internals;
   if (vol && in.ShaderVolume == vol)
   {
-    vol->GetShaderProperty()->ClearFragmentShaderReplacement(DeclarationTag, true);
-    vol->GetShaderProperty()->ClearFragmentShaderReplacement(ImplementationTag, true);
+    vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+    for (const char* tag : { CustomUniformsTag, DeclarationTag, ImplementationTag })
+    {
+      shaderProperty->ClearFragmentShaderReplacement(tag, true);
+    }
+    for (const std::string& name : in.UniformNames)
+    {
+      shaderProperty->GetFragmentCustomUniforms()->RemoveUniform(name.c_str());
+    }
     in.ShaderVolume = nullptr;
     in.ShaderDefines.clear();
+    in.CustomDeclarations.clear();
+    in.UniformNames.clear();
   }
 }
 
@@ -304,7 +317,6 @@ void vtkAdaptiveVolumeMapper::RenderStock(vtkRenderer* ren, vtkVolume* vol, cons
 void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  in.Active = false;
   if (!this->GetInput())
   {
     vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
@@ -441,58 +453,43 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   in.View = avr::ViewInData(glm::make_vec3(camera->GetPosition()),
     glm::make_vec3(camera->GetFocalPoint()), camera->GetClippingRange()[0],
     camera->GetClippingRange()[1], dataToWorld);
-  this->InstallShader(vol);
-  in.Active = true;
-  in.UniformsSet = false;
-  in.Frame = in.Frame % VTK_INT_MAX + 1;
-  vol->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformi("avr_frame", in.Frame);
   in.Blocks->Activate();
   in.Transfer->Activate();
+  this->SetUniforms(vol);
+  this->InstallShader(vol);
   this->Superclass::GPURender(ren, vol);
-  if (!in.UniformsSet)
-  {
-    // The superclass (re)built the program in that pass, without the event that sets our
-    // uniforms, and the shader drew nothing; bound again, the program gets them and draws.
-    this->Superclass::GPURender(ren, vol);
-  }
   in.Transfer->Deactivate();
   in.Blocks->Deactivate();
-  in.Active = false;
 }
 
 //------------------------------------------------------------------------------
-void vtkAdaptiveVolumeMapper::SetIntegratorUniforms(vtkObject*, unsigned long, void* data)
+void vtkAdaptiveVolumeMapper::SetUniforms(vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  vtkShaderProgram* program = static_cast<vtkShaderProgram*>(data);
-  if (!in.Active || !program)
-  {
-    return;
-  }
-  program->SetUniformi("avr_uniformsFrame", in.Frame);
-  program->SetUniformi("avr_blocks", in.Blocks->GetTextureUnit());
-  program->SetUniformi("avr_transfer", in.Transfer->GetTextureUnit());
+  vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
+  in.UniformNames.clear();
   for (const avr::ShaderUniform& u :
-    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables, in.View))
+    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables, in.View,
+      in.Blocks->GetTextureUnit(), in.Transfer->GetTextureUnit()))
   {
     const float* v = u.Values.data();
     switch (u.Values.size())
     {
       case 1:
-        u.Integer ? program->SetUniformi(u.Name.c_str(), static_cast<int>(v[0]))
-                  : program->SetUniformf(u.Name.c_str(), v[0]);
+        u.Integer ? uniforms->SetUniformi(u.Name.c_str(), static_cast<int>(v[0]))
+                  : uniforms->SetUniformf(u.Name.c_str(), v[0]);
         break;
       case 2:
-        program->SetUniform2f(u.Name.c_str(), v);
+        uniforms->SetUniform2f(u.Name.c_str(), v);
         break;
       case 3:
-        program->SetUniform3f(u.Name.c_str(), v);
+        uniforms->SetUniform3f(u.Name.c_str(), v);
         break;
       default:
-        program->SetUniform1fv(u.Name.c_str(), static_cast<int>(u.Values.size()), v);
+        uniforms->SetUniform1fv(u.Name.c_str(), static_cast<int>(u.Values.size()), v);
     }
+    in.UniformNames.push_back(u.Name);
   }
-  in.UniformsSet = true;
 }
 
 //------------------------------------------------------------------------------

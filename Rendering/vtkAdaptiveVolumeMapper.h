@@ -224,8 +224,9 @@ private:
   void RemoveShader(vtkVolume* vol);
   // The min-max block texture and breakpoints, refreshed when the input or property changed.
   bool UpdateSceneTextures(vtkRenderer* ren, vtkVolume* vol);
-  // UpdateShaderEvent handler: the uniforms of this integrator on the bound program.
-  void SetIntegratorUniforms(vtkObject* caller, unsigned long event, void* program);
+  // This frame's uniforms, as custom uniforms of the volume's shader property (VTK uploads
+  // them on every frame, the one that builds the program included).
+  void SetUniforms(vtkVolume* vol);
 
   struct vtkInternals;
   vtkInternals* Internals;

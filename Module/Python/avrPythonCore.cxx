@@ -411,7 +411,7 @@ PYBIND11_MODULE(_core, m)
     .def("uniforms",
       [](const ShaderScene& s, const py::dict& settings, const std::vector<double>& position,
         const std::vector<double>& focalPoint, const std::vector<double>& clippingRange,
-        Doubles dataToWorld) {
+        Doubles dataToWorld, int blockUnit, int transferUnit) {
         if (clippingRange.size() != 2 || dataToWorld.ndim() != 2 || dataToWorld.shape(0) != 4 ||
           dataToWorld.shape(1) != 4)
         {
@@ -429,23 +429,29 @@ PYBIND11_MODULE(_core, m)
           Vec3(focalPoint, "focal_point"), clippingRange[0], clippingRange[1], matrix);
         py::list out;
         for (const avr::ShaderUniform& u :
-          avr::ShaderUniforms(MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view))
+          avr::ShaderUniforms(
+            MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view, blockUnit, transferUnit))
         {
           out.append(py::make_tuple(u.Name, u.Integer, u.Values));
         }
         return out;
       },
       py::arg("settings"), py::arg("position"), py::arg("focal_point"),
-      py::arg("clipping_range"), py::arg("data_to_world"),
-      "(name, integer, values) of the shader's uniforms for settings in voxel units and a "
-      "camera (position, focal point, clipping range) viewing a volume placed by data_to_world "
-      "(its 4 x 4 matrix).");
+      py::arg("clipping_range"), py::arg("data_to_world"), py::arg("block_unit"),
+      py::arg("transfer_unit"),
+      "(name, integer, values) of every uniform the GLSL declares, for settings in voxel units, "
+      "a camera (position, focal point, clipping range) viewing a volume placed by "
+      "data_to_world (its 4 x 4 matrix) and the texture units of the two samplers.");
 
   m.def("shader_precision_warning",
     [](const ImageScene& scene) { return avr::ShaderPrecisionWarning(scene.Field); },
     py::arg("scene"), "Empty where float positions resolve the volume, else a warning.");
   m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
     "Empty where the GLSL integrates at this tolerance, else what it does instead.");
+
+  m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations,
+    py::arg("vtk_declarations"),
+    "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");
 
   m.def("shader_declarations",
     [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,

@@ -25,18 +25,14 @@ SHADER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shaders")
 SHADER_FILES = {"constants": "avrConstants.h", "model": "avrModel.glsl",
                 "riemann": "avrRiemann.glsl", "paper": "avrPaper.glsl", "budget": "avrBudget.glsl",
                 "raycast": "avrRayCast.glsl"}
-# VTK's template tags the GLSL relies on: custom uniforms are declared at the first (this class
-# declares them there itself, because VTK would declare a sampler as an int), the integrator's
-# functions after computeRayDirection() at the second, the integration replaces the per-sample
-# compositing inside the marching loop at the third.
+# VTK's template tags the GLSL relies on, as the compiled mapper's: custom uniforms are declared
+# at the first (VTK's declarations less ours, which the GLSL declares: VTK would declare a
+# sampler as an int), the integrator's functions after computeRayDirection() at the second, the
+# integration replaces the per-sample compositing inside the marching loop at the third.
 CUSTOM_UNIFORMS_TAG = "//VTK::CustomUniforms::Dec"
 DECLARATION_TAG = "//VTK::ComputeRayDirection::Dec"
 IMPLEMENTATION_TAG = "//VTK::Shading::Impl"
 REQUIRED_TAGS = (CUSTOM_UNIFORMS_TAG, DECLARATION_TAG, IMPLEMENTATION_TAG)
-# The compiled mapper's frame token (avrRayCast.glsl): uniforms set with the program agree.
-FRAME_UNIFORMS = ("avr_frame", "avr_uniformsFrame")
-BLOCK_SAMPLER = "avr_blocks"
-TRANSFER_SAMPLER = "avr_transfer"
 
 _DEFAULTS = _core.defaults()
 # The enumerations' ranges (clamped, as vtkSetClampMacro does; the mapper has no reference).
@@ -86,6 +82,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._textures_window = None
         self._textures_active = False
         self._installed = None  # (volume id, declarations) of what is on the shader property
+        self._uniform_names = set()  # ours among its custom uniforms
         self._sources = _shader_sources()
         # The shader's table correction is undone by tau: the distance must stay fixed.
         self.AutoAdjustSampleDistancesOff()
@@ -233,6 +230,9 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             shader = volume.GetShaderProperty()
             for tag in REQUIRED_TAGS:
                 shader.ClearFragmentShaderReplacement(tag, True)
+            for name in self._uniform_names:
+                shader.GetFragmentCustomUniforms().RemoveUniform(name)
+            self._uniform_names = set()
             self._installed = None
 
     def _renderer(self, volume):
@@ -253,7 +253,9 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         matrix = volume.GetMatrix()
         data_to_world = [[matrix.GetElement(r, c) for c in range(4)] for r in range(4)]
         return self._scene.uniforms(self._valid, camera.GetPosition(), camera.GetFocalPoint(),
-                                    camera.GetClippingRange(), data_to_world)
+                                    camera.GetClippingRange(), data_to_world,
+                                    self._blocks.GetTextureUnit(),
+                                    self._transfer.GetTextureUnit())
 
     def _update_scene(self, volume, image, window):
         """The core's shader tables, rebuilt when the input or the property change."""
@@ -286,12 +288,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         declarations = _core.shader_declarations(
             s["IntegrationMethod"], s["ErrorControl"], s["RiemannPlacement"], nearest,
             self._exact, self._evaluations, self._scene.piece_search_steps, self._sources)
-        uniforms = volume.GetShaderProperty().GetFragmentCustomUniforms()
-        # VTK's declarations of the custom uniforms, less those the GLSL declares itself.
-        ours = {name for name, _, _ in self._uniforms(volume)}
-        ours |= {BLOCK_SAMPLER, TRANSFER_SAMPLER, FRAME_UNIFORMS[1]}
-        custom = "".join(line + "\n" for line in uniforms.GetDeclarations().splitlines()
-                         if line.split()[-1].split("[")[0].rstrip(";") not in ours)
+        custom = _core.shader_custom_declarations(
+            volume.GetShaderProperty().GetFragmentCustomUniforms().GetDeclarations())
         installed = (id(volume), declarations, custom)
         if self._installed == installed:
             return  # unchanged: no rebuild
@@ -316,10 +314,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                 getattr(uniforms, "SetUniform%df" % len(values))(name, values)
             else:
                 uniforms.SetUniform1fv(name, len(values), values)
-        uniforms.SetUniformi(BLOCK_SAMPLER, self._blocks.GetTextureUnit())
-        uniforms.SetUniformi(TRANSFER_SAMPLER, self._transfer.GetTextureUnit())
-        for name in FRAME_UNIFORMS:
-            uniforms.SetUniformi(name, 1)
+            self._uniform_names.add(name)
 
     def _render_start(self):
         volume = self._volume.Get() if self._volume else None

@@ -7,6 +7,8 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkPVRenderView.h"
 #include "vtkShaderProgram.h"
 
@@ -27,13 +29,18 @@ vtkAdaptiveVolumeRepresentation::vtkAdaptiveVolumeRepresentation()
 {
   // The superclass's mapper (a smart pointer) replaced: everything else is ParaView's.
   this->VolumeMapper = vtkSmartPointer<vtkAdaptiveVolumeMapper>::New();
+  // After each render of the mapper the program it drew with is the last one bound.
   vtkNew<vtkCallbackCommand> grab;
   grab->SetClientData(this);
-  grab->SetCallback([](vtkObject*, unsigned long, void* self, void* program) {
-    static_cast<vtkAdaptiveVolumeRepresentation*>(self)->ShaderProgramHandle =
-      static_cast<vtkShaderProgram*>(program)->GetHandle();
+  grab->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* representation = static_cast<vtkAdaptiveVolumeRepresentation*>(self);
+    vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(representation->GetView());
+    vtkOpenGLRenderWindow* window =
+      view ? vtkOpenGLRenderWindow::SafeDownCast(view->GetRenderWindow()) : nullptr;
+    vtkShaderProgram* program = window ? window->GetShaderCache()->GetLastShaderBound() : nullptr;
+    representation->ShaderProgramHandle = program ? program->GetHandle() : 0;
   });
-  this->VolumeMapper->AddObserver(vtkCommand::UpdateShaderEvent, grab);
+  this->VolumeMapper->AddObserver(vtkCommand::VolumeMapperRenderEndEvent, grab);
   vtkAdaptiveVolumeMapper* mapper = AdaptiveMapper(this->VolumeMapper);
   this->CustomSteps[0] = mapper->GetInitialStep();
   this->CustomSteps[1] = mapper->GetMinStep();

@@ -171,8 +171,8 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
 }
 
 //------------------------------------------------------------------------------
-std::vector<ShaderUniform> ShaderUniforms(
-  const Settings& s, const ShaderTables& t, const ShaderView& view)
+std::vector<ShaderUniform> ShaderUniforms(const Settings& s, const ShaderTables& t,
+  const ShaderView& view, int blockUnit, int transferUnit)
 {
   auto f = [](const char* name, std::vector<float> values) {
     return ShaderUniform{ name, false, std::move(values) };
@@ -200,6 +200,25 @@ std::vector<ShaderUniform> ShaderUniforms(
     f("avr_unitDistance", { static_cast<float>(t.UnitDistance) }),
     f("avr_blockCount", { float(t.BlockCount.x), float(t.BlockCount.y), float(t.BlockCount.z) }),
     ShaderUniform{ "avr_sharpKnotCount", true, { static_cast<float>(t.SharpKnots) } },
+    ShaderUniform{ "avr_blocks", true, { static_cast<float>(blockUnit) } },
+    ShaderUniform{ "avr_transfer", true, { static_cast<float>(transferUnit) } },
   };
+}
+
+//------------------------------------------------------------------------------
+std::string ShaderCustomDeclarations(const std::string& vtkDeclarations)
+{
+  // VTK writes one "uniform TYPE NAME;" (NAME[N] for arrays) a line; all of ours are avr_.
+  std::istringstream lines(vtkDeclarations);
+  std::string line, kept = "// custom uniforms but the integrator's (declared with its GLSL)\n";
+  while (std::getline(lines, line))
+  {
+    const std::size_t name = line.find_last_of(' ');
+    if (line.compare(name == std::string::npos ? 0 : name + 1, 4, "avr_") != 0)
+    {
+      kept += line + "\n";
+    }
+  }
+  return kept;
 }
 } // namespace avr

@@ -128,10 +128,17 @@ struct ShaderUniform
   std::vector<float> Values;
 };
 
-/// The values of the shader's uniforms but the block sampler's unit and the compiled mapper's
-/// frame token, for \p settings in world lengths.
-std::vector<ShaderUniform> ShaderUniforms(
-  const Settings& settings, const ShaderTables& tables, const ShaderView& view);
+/// Every uniform the GLSL declares, for \p settings in world lengths, with the texture units
+/// the block and transfer samplers are bound to. Both mappers set them as custom uniforms of
+/// the volume's shader property, which VTK uploads on every frame, the one that builds the
+/// program included.
+std::vector<ShaderUniform> ShaderUniforms(const Settings& settings, const ShaderTables& tables,
+  const ShaderView& view, int blockUnit, int transferUnit);
+
+/// What replaces VTK's //VTK::CustomUniforms::Dec: VTK's declarations of the shader property's
+/// custom uniforms (vtkOpenGLUniforms::GetDeclarations), less ours, which the GLSL declares
+/// itself (VTK would declare a sampler as an int).
+std::string ShaderCustomDeclarations(const std::string& vtkDeclarations);
 } // namespace avr
 
 #endif

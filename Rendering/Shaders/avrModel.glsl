@@ -20,12 +20,8 @@ const float AVR_STEP_ROUND_OFF = 1e-6;
 // Where the C++ has infinity.
 const float AVR_INFINITY = 1e30;
 
-// Set by the mapper when VTK binds an already built program (vtkAdaptiveVolumeMapper::
-// SetIntegratorUniforms). avr_uniformsFrame is the frame they were set for; avr_frame (a
-// custom uniform of the volume's shader property, declared by VTK and uploaded on every
-// frame) is the frame being drawn: where they differ the uniforms are stale and nothing is
-// drawn (the mapper then draws the frame again).
-uniform int avr_uniformsFrame;
+// The uniforms (avr::ShaderUniforms): custom uniforms of the volume's shader property, which
+// VTK uploads on every frame; declared here, since VTK would declare a sampler as an int.
 uniform float avr_tolerance;
 uniform float avr_initialStep; // h0, h_min, h_max, Riemann h: dataset lengths
 uniform float avr_minStep;

@@ -2,10 +2,6 @@
 // first pass of VTK's marching loop, integrates the whole ray and ends the loop.
 void avrCastRay()
 {
-  if (avr_uniformsFrame != avr_frame)
-  {
-    discard; // the program was just built: the mapper draws this frame again
-  }
   avrRay ray;
   avrRayResult r = avrRayResult(vec4(0.0), 0.0, 0, 0, 0, false);
   if (avrMakeRay(ray))

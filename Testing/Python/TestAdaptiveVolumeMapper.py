@@ -48,7 +48,7 @@ VTK_IDENTIFIERS = ("g_dirStep", "g_exit", "g_fragColor", "g_rayJitter", "g_rayOr
                    "g_rayTermination", "in_sampleDistance", "in_volume", "in_volume_scale",
                    "in_volume_bias", "computeColor", "computeOpacity")
 TAG_MARKERS = {
-    "//VTK::CustomUniforms::Dec": "uniform int avr_frame;",
+    "//VTK::CustomUniforms::Dec": "custom uniforms but the integrator's",
     "//VTK::ComputeRayDirection::Dec": "#define AVR_PIECE_SEARCH_STEPS",
     "//VTK::Shading::Impl": "avrCastRay();",
 }
