@@ -1,5 +1,7 @@
 #include "vtkAdaptiveVolumeImageComparison.h"
 
+#include "avrImage.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
@@ -44,47 +46,22 @@ bool vtkAdaptiveVolumeImageComparison::Compare(
   }
   vtkDataArray* covered = reference->GetPointData()->GetArray("Evaluations");
   vtkDataArray* cost = image->GetPointData()->GetArray("Evaluations");
-  vtkIdType above[4] = { 0, 0, 0, 0 };
-  vtkIdType within = 0;
-  double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
-  double evaluations = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
-  {
-    double p[4], q[4];
-    x->GetTuple(i, p);
-    y->GetTuple(i, q);
-    if (covered ? covered->GetTuple1(i) <= 0.0 : (p[3] == 0.0 && q[3] == 0.0))
-    {
-      continue;
-    }
-    ++this->CoveredPixels;
-    evaluations += cost ? cost->GetTuple1(i) : 0.0;
-    bool ok = true;
-    for (int c = 0; c < 4; ++c)
-    {
-      const double e = std::abs(p[c] - q[c]);
-      sum[c] += e;
-      this->MaxError[c] = std::max(this->MaxError[c], e);
-      // A NaN error counts as above tolerance.
-      if (!(e <= tolerance))
-      {
-        ++above[c];
-        ok = false;
-      }
-    }
-    within += ok ? 1 : 0;
-  }
-  if (this->CoveredPixels > 0)
-  {
-    const double n = static_cast<double>(this->CoveredPixels);
-    for (int c = 0; c < 4; ++c)
-    {
-      this->FractionAbove[c] = above[c] / n;
-      this->MeanError[c] = sum[c] / n;
-    }
-    this->FractionWithin = within / n;
-    this->MeanEvaluations = evaluations / n;
-  }
+  const avr::ImageError e = avr::CompareImages(
+    x->GetNumberOfTuples(), tolerance,
+    [x, y](std::int64_t i, double p[4], double q[4]) {
+      x->GetTuple(i, p);
+      y->GetTuple(i, q);
+    },
+    [covered](std::int64_t i, const double p[4], const double q[4]) {
+      return covered ? covered->GetTuple1(i) > 0.0 : avr::EitherHasAlpha(p, q);
+    },
+    [cost](std::int64_t i) { return cost ? cost->GetTuple1(i) : 0.0; });
+  this->CoveredPixels = e.Covered;
+  std::copy(e.FractionAbove, e.FractionAbove + 4, this->FractionAbove);
+  std::copy(e.MaxError, e.MaxError + 4, this->MaxError);
+  std::copy(e.MeanError, e.MeanError + 4, this->MeanError);
+  this->FractionWithin = e.FractionWithin;
+  this->MeanEvaluations = e.MeanEvaluations;
   return true;
 }
 

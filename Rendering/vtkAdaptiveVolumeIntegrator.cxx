@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeIntegrator);
@@ -48,9 +49,7 @@ constexpr int ProgressChunks = 20;
 // The settings in world lengths, the reference's tolerance too.
 avr::Settings MakeSettings(vtkAdaptiveVolumeIntegrator* self, double voxel)
 {
-  avr::Settings s = avrvtk::ReadSettings(self, voxel);
-  s.ReferenceTolerance = self->GetReferenceTolerance();
-  return s;
+  return avrvtk::ReadSettings<true>(self, voxel);
 }
 } // namespace
 
@@ -63,8 +62,7 @@ struct vtkAdaptiveVolumeIntegrator::vtkInternals
 vtkAdaptiveVolumeIntegrator::vtkAdaptiveVolumeIntegrator()
   : Internals(new vtkInternals)
 {
-  avrvtk::SetDefaults(this);
-  this->ReferenceTolerance = avr::Settings().ReferenceTolerance;
+  avrvtk::SetDefaults<true>(this);
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
@@ -80,13 +78,13 @@ vtkAdaptiveVolumeIntegrator::~vtkAdaptiveVolumeIntegrator()
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeIntegrator::GetIntegrationMethodAsString()
 {
-  return avr::MethodName(static_cast<avr::Method>(this->IntegrationMethod));
+  return avr::ValueName(static_cast<avr::Method>(this->IntegrationMethod));
 }
 
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeIntegrator::GetErrorControlAsString()
 {
-  return avr::ErrorControlName(static_cast<avr::ErrorControl>(this->ErrorControl));
+  return avr::ValueName(static_cast<avr::ErrorControl>(this->ErrorControl));
 }
 
 //------------------------------------------------------------------------------
@@ -305,11 +303,38 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
 }
 
 //------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::GetNumberOfSettings()
+{
+  return static_cast<int>(std::size(avr::SettingTable));
+}
+
+//------------------------------------------------------------------------------
+int vtkAdaptiveVolumeIntegrator::GetNumberOfSharedSettings()
+{
+  return static_cast<int>(std::count_if(std::begin(avr::SettingTable),
+    std::end(avr::SettingTable), [](const avr::SettingInfo& s) { return !s.CpuOnly; }));
+}
+
+//------------------------------------------------------------------------------
+const char* vtkAdaptiveVolumeIntegrator::GetSettingName(int index)
+{
+  return index >= 0 && index < GetNumberOfSettings() ? avr::SettingTable[index].Name : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkAdaptiveVolumeIntegrator::GetPaperSteps(int tuning, double steps[3])
+{
+  const avr::StepTuning& t = tuning == PAPER_GPU_STEPS ? avr::PaperGpuTuning : avr::PaperCpuTuning;
+  steps[0] = t.InitialStep;
+  steps[1] = t.MinStep;
+  steps[2] = t.MaxStep;
+}
+
+//------------------------------------------------------------------------------
 void vtkAdaptiveVolumeIntegrator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  avrvtk::PrintSettings(this, os, indent);
-  os << indent << "ReferenceTolerance: " << this->ReferenceTolerance << "\n";
+  avrvtk::PrintSettings<true>(this, os, indent);
   os << indent << "OutputSize: " << this->OutputSize[0] << " x " << this->OutputSize[1] << "\n";
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "Camera: " << this->Camera << "\n";

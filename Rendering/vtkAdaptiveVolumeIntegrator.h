@@ -145,6 +145,26 @@ public:
 
   ///@{
   /**
+   * The settings' names, in the order PrintSelf writes them (the core's one list of them):
+   * the first GetNumberOfSharedSettings() are vtkAdaptiveVolumeMapper's too, the others this
+   * class's only. nullptr for an index out of range.
+   */
+  static int GetNumberOfSettings();
+  static int GetNumberOfSharedSettings();
+  static const char* GetSettingName(int index);
+  ///@}
+
+  /// The paper's two step tunings for the PAPER control, for reproduction: InitialStep,
+  /// MinStep and MaxStep in voxel units of its CPU setting (PAPER_CPU_STEPS) or its GPU one.
+  enum PaperStepTunings
+  {
+    PAPER_CPU_STEPS = 0,
+    PAPER_GPU_STEPS = 1
+  };
+  static void GetPaperSteps(int tuning, double steps[3]);
+
+  ///@{
+  /**
    * The world bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the whole dataset when the input
    * is one brick of it, as on each rank of a distributed render whose bricks are composited in
    * depth order: the BUDGET control then spreads its error budget over each ray's length

@@ -74,7 +74,7 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
 vtkAdaptiveVolumeMapper::vtkAdaptiveVolumeMapper()
   : Internals(new vtkInternals)
 {
-  avrvtk::SetDefaults(this);
+  avrvtk::SetDefaults<false>(this);
   // The mapper's sample distance only sets the opacity table's correction, which tau undoes:
   // it must not follow the interaction or the spacing on its own.
   this->AutoAdjustSampleDistances = 0;
@@ -102,13 +102,13 @@ double vtkAdaptiveVolumeMapper::GetMinTolerance()
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeMapper::GetIntegrationMethodAsString()
 {
-  return avr::MethodName(static_cast<avr::Method>(this->IntegrationMethod));
+  return avr::ValueName(static_cast<avr::Method>(this->IntegrationMethod));
 }
 
 //------------------------------------------------------------------------------
 const char* vtkAdaptiveVolumeMapper::GetErrorControlAsString()
 {
-  return avr::ErrorControlName(static_cast<avr::ErrorControl>(this->ErrorControl));
+  return avr::ValueName(static_cast<avr::ErrorControl>(this->ErrorControl));
 }
 
 //------------------------------------------------------------------------------
@@ -188,18 +188,8 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   {
     return true;
   }
-  double texelUnit = 0.0; // GL's normalisation of 8-bit texels, which the shader corrects
-  switch (in.Integrated->GetScalarType())
-  {
-    case VTK_UNSIGNED_CHAR:
-      texelUnit = avr::UnsignedByteTexelUnit;
-      break;
-    case VTK_SIGNED_CHAR:
-      texelUnit = avr::SignedByteTexelUnit;
-      break;
-  }
-  in.Tables = avr::MakeShaderTables(in.Model.GetScene(), in.Model.GetScalarRange(), texelUnit,
-    property->GetScalarOpacityUnitDistance(0));
+  in.Tables = avr::MakeShaderTables(
+    in.Model.GetScene(), in.Model.GetScalarRange(), property->GetScalarOpacityUnitDistance(0));
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   for (vtkTextureObject* texture : { in.Blocks.Get(), in.Transfer.Get() })
   {
@@ -406,7 +396,7 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  const std::string invalid = avr::Validate(avrvtk::ReadSettings(this, 1.0));
+  const std::string invalid = avr::Validate(avrvtk::ReadSettings<false>(this, 1.0));
   if (!invalid.empty())
   {
     vtkErrorMacro(<< "Invalid settings: " << invalid);
@@ -469,7 +459,7 @@ void vtkAdaptiveVolumeMapper::SetUniforms(vtkVolume* vol)
   vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
   in.UniformNames.clear();
   for (const avr::ShaderUniform& u :
-    avr::ShaderUniforms(avrvtk::ReadSettings(this, in.Tables.VoxelSize), in.Tables, in.View,
+    avr::ShaderUniforms(avrvtk::ReadSettings<false>(this, in.Tables.VoxelSize), in.Tables, in.View,
       in.Blocks->GetTextureUnit(), in.Transfer->GetTextureUnit()))
   {
     const float* v = u.Values.data();
@@ -512,7 +502,7 @@ void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkAdaptiveVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  avrvtk::PrintSettings(this, os, indent);
+  avrvtk::PrintSettings<false>(this, os, indent);
   os << indent << "ExactInterpolation: " << (this->ExactInterpolation ? "On" : "Off") << "\n";
   os << indent << "EvaluationOutput: " << (this->EvaluationOutput ? "On" : "Off") << "\n";
   os << indent << "FallbackReason: "

@@ -10,6 +10,7 @@
 #include "vtkIndent.h"
 
 #include <ostream>
+#include <type_traits>
 
 namespace avrvtk
 {
@@ -20,52 +21,80 @@ inline bool IsBox(const double b[6])
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
 }
 
+/// A setting's value as the VTK classes' accessors take it (an enumeration as its int).
+template <class V>
+auto ToVtk(V v)
+{
+  if constexpr (std::is_enum_v<V>)
+  {
+    return static_cast<int>(v);
+  }
+  else
+  {
+    return v;
+  }
+}
+
+// Below, Cpu says whether the class has the CPU path's settings too (AVR_CPU_SETTINGS).
+
 /// The core's defaults (lengths in voxel units, which the core's defaults are).
-template <class T>
+template <bool Cpu, class T>
 void SetDefaults(T* self)
 {
   const avr::Settings defaults;
-  self->SetIntegrationMethod(static_cast<int>(defaults.IntegrationMethod));
-  self->SetErrorControl(static_cast<int>(defaults.Control));
-  self->SetRiemannPlacement(static_cast<int>(defaults.Placement));
-  self->SetTolerance(defaults.Tolerance);
-  self->SetInitialStep(defaults.InitialStep);
-  self->SetMinStep(defaults.MinStep);
-  self->SetMaxStep(defaults.MaxStep);
-  self->SetRiemannStep(defaults.RiemannStep);
-  self->SetMaxStepsPerRay(defaults.MaxStepsPerRay);
+#define AVR_SET_DEFAULT(name, member, kind) self->Set##name(ToVtk(defaults.member));
+  AVR_SETTINGS(AVR_SET_DEFAULT)
+  if constexpr (Cpu)
+  {
+    AVR_CPU_SETTINGS(AVR_SET_DEFAULT)
+  }
+#undef AVR_SET_DEFAULT
 }
 
 /// The settings in world lengths: voxel units times \p voxel, the smallest spacing.
-template <class T>
+template <bool Cpu, class T>
 avr::Settings ReadSettings(T* self, double voxel)
 {
   avr::Settings s;
-  s.IntegrationMethod = static_cast<avr::Method>(self->GetIntegrationMethod());
-  s.Control = static_cast<avr::ErrorControl>(self->GetErrorControl());
-  s.Placement = static_cast<avr::RiemannPlacement>(self->GetRiemannPlacement());
-  s.Tolerance = self->GetTolerance();
-  s.InitialStep = self->GetInitialStep();
-  s.MinStep = self->GetMinStep();
-  s.MaxStep = self->GetMaxStep();
-  s.RiemannStep = self->GetRiemannStep();
-  s.MaxStepsPerRay = self->GetMaxStepsPerRay();
+#define AVR_READ(name, member, kind) s.member = static_cast<decltype(s.member)>(self->Get##name());
+  AVR_SETTINGS(AVR_READ)
+  if constexpr (Cpu)
+  {
+    AVR_CPU_SETTINGS(AVR_READ)
+  }
+#undef AVR_READ
   return avr::InWorldLengths(s, voxel);
 }
 
-template <class T>
+/// A setting's value as PrintSelf writes it: an enumeration by its name, a length with its
+/// unit.
+template <class V>
+void PrintValue(std::ostream& os, V v, avr::SettingKind kind)
+{
+  if constexpr (std::is_enum_v<V>)
+  {
+    os << avr::ValueName(v);
+  }
+  else
+  {
+    os << v << (kind == avr::SettingKind::Length ? " voxels" : "");
+  }
+}
+
+template <bool Cpu, class T>
 void PrintSettings(T* self, std::ostream& os, vtkIndent indent)
 {
-  const avr::Settings s = ReadSettings(self, 1.0);
-  os << indent << "IntegrationMethod: " << avr::MethodName(s.IntegrationMethod) << "\n";
-  os << indent << "ErrorControl: " << avr::ErrorControlName(s.Control) << "\n";
-  os << indent << "RiemannPlacement: " << avr::PlacementName(s.Placement) << "\n";
-  os << indent << "Tolerance: " << s.Tolerance << "\n";
-  os << indent << "InitialStep: " << s.InitialStep << " voxels\n";
-  os << indent << "MinStep: " << s.MinStep << " voxels\n";
-  os << indent << "MaxStep: " << s.MaxStep << " voxels\n";
-  os << indent << "RiemannStep: " << s.RiemannStep << " voxels\n";
-  os << indent << "MaxStepsPerRay: " << s.MaxStepsPerRay << "\n";
+  const avr::Settings s = ReadSettings<Cpu>(self, 1.0);
+#define AVR_PRINT(name, member, kind)                                                          \
+  os << indent << #name ": ";                                                                  \
+  PrintValue(os, s.member, avr::SettingKind::kind);                                            \
+  os << "\n";
+  AVR_SETTINGS(AVR_PRINT)
+  if constexpr (Cpu)
+  {
+    AVR_CPU_SETTINGS(AVR_PRINT)
+  }
+#undef AVR_PRINT
   const double* b = self->GetWholeBounds();
   os << indent << "WholeBounds: ";
   if (IsBox(b))

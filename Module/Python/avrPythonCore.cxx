@@ -19,6 +19,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #ifdef __linux__
@@ -113,92 +114,87 @@ avr::TransferFunction MakeTransfer(Doubles opacity, bool clampOpacity, Doubles c
   return transfer;
 }
 
-// The settings by their VTK names, over a Settings (the enumerations as ints): read from a
-// dictionary (a name the VTK classes do not have, or a value of the wrong type, is refused by
-// name; a bool is no number here, though Python counts it as one) or written into one.
-struct SettingsFields
+// A setting's value from Python: a number for a real, an integer for an enumeration or a
+// count (a bool is neither here, though Python counts it as one), refused by name.
+template <class V>
+V SettingValue(const std::string& name, const py::handle& value)
 {
-  SettingsFields() = default;
-  SettingsFields(const SettingsFields&) = delete; // Fields point into this object
-  SettingsFields& operator=(const SettingsFields&) = delete;
-
-  avr::Settings Values;
-  int Method = static_cast<int>(Values.IntegrationMethod);
-  int Control = static_cast<int>(Values.Control);
-  int Placement = static_cast<int>(Values.Placement);
-  struct Field
+  constexpr bool real = std::is_floating_point_v<V>;
+  if (py::isinstance<py::bool_>(value) || !py::hasattr(value, real ? "__float__" : "__index__"))
   {
-    const char* Name;
-    double* Real;
-    int* Integer;
-  };
-  const Field Fields[10] = { { "IntegrationMethod", nullptr, &Method },
-    { "ErrorControl", nullptr, &Control }, { "RiemannPlacement", nullptr, &Placement },
-    { "Tolerance", &Values.Tolerance, nullptr }, { "InitialStep", &Values.InitialStep, nullptr },
-    { "MinStep", &Values.MinStep, nullptr }, { "MaxStep", &Values.MaxStep, nullptr },
-    { "RiemannStep", &Values.RiemannStep, nullptr },
-    { "ReferenceTolerance", &Values.ReferenceTolerance, nullptr },
-    { "MaxStepsPerRay", nullptr, &Values.MaxStepsPerRay } };
-
-  void Read(const py::dict& d)
-  {
-    for (const auto& item : d)
-    {
-      const std::string name = py::str(item.first);
-      const Field* field = nullptr;
-      for (const Field& f : this->Fields)
-      {
-        field = name == f.Name ? &f : field;
-      }
-      if (!field)
-      {
-        throw std::invalid_argument("unknown setting \"" + name + "\"");
-      }
-      const py::handle value = item.second;
-      if (py::isinstance<py::bool_>(value) ||
-        !py::hasattr(value, field->Real ? "__float__" : "__index__"))
-      {
-        throw std::invalid_argument(name + " must be " + (field->Real ? "a number" : "an integer") +
-          " (got " + std::string(py::repr(value)) + ")");
-      }
-      if (field->Real)
-      {
-        *field->Real = py::float_(value.attr("__float__")()).cast<double>();
-        continue;
-      }
-      int overflow = 0;
-      const long long v =
-        PyLong_AsLongLongAndOverflow(py::int_(value.attr("__index__")()).ptr(), &overflow);
-      if (overflow != 0 || v < std::numeric_limits<int>::min() ||
-        v > std::numeric_limits<int>::max())
-      {
-        throw std::invalid_argument(
-          name + " is out of range (got " + std::string(py::repr(value)) + ")");
-      }
-      *field->Integer = static_cast<int>(v);
-    }
-    this->Values.IntegrationMethod = static_cast<avr::Method>(this->Method);
-    this->Values.Control = static_cast<avr::ErrorControl>(this->Control);
-    this->Values.Placement = static_cast<avr::RiemannPlacement>(this->Placement);
+    throw std::invalid_argument(name + " must be " + (real ? "a number" : "an integer") +
+      " (got " + std::string(py::repr(value)) + ")");
   }
-
-  py::dict Write() const
+  if constexpr (real)
   {
-    py::dict d;
-    for (const Field& f : this->Fields)
-    {
-      d[f.Name] = f.Real ? py::cast(*f.Real) : py::cast(*f.Integer);
-    }
-    return d;
+    return py::float_(value.attr("__float__")()).cast<double>();
   }
-};
+  else
+  {
+    int overflow = 0;
+    const long long v =
+      PyLong_AsLongLongAndOverflow(py::int_(value.attr("__index__")()).ptr(), &overflow);
+    if (overflow != 0 || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max())
+    {
+      throw std::invalid_argument(
+        name + " is out of range (got " + std::string(py::repr(value)) + ")");
+    }
+    return static_cast<V>(v);
+  }
+}
 
+template <class V>
+py::object ToPython(V v)
+{
+  if constexpr (std::is_enum_v<V>)
+  {
+    return py::cast(static_cast<int>(v));
+  }
+  else
+  {
+    return py::cast(v);
+  }
+}
+
+// The settings by their VTK names (avr's table, AVR_SETTINGS), from a dictionary in voxel
+// units, as the VTK classes take them, to the core's world lengths; a name the VTK classes do
+// not have is refused.
 // The settings in voxel units, as the VTK classes take them, to the core's world lengths.
 avr::Settings MakeSettings(const py::dict& d, double voxel)
 {
-  SettingsFields fields;
-  fields.Read(d);
-  return avr::InWorldLengths(fields.Values, voxel);
+  avr::Settings s;
+  for (const auto& item : d)
+  {
+    const std::string name = py::str(item.first);
+    bool known = false;
+#define AVR_READ(setting, member, kind)                                                        \
+  if (name == #setting)                                                                        \
+  {                                                                                            \
+    s.member = SettingValue<decltype(s.member)>(name, item.second);                            \
+    known = true;                                                                              \
+  }
+    AVR_SETTINGS(AVR_READ)
+    AVR_CPU_SETTINGS(AVR_READ)
+#undef AVR_READ
+    if (!known)
+    {
+      throw std::invalid_argument("unknown setting \"" + name + "\"");
+    }
+  }
+  return avr::InWorldLengths(s, voxel);
+}
+
+// The defaults by their VTK names, the enumerations as ints.
+py::dict Defaults()
+{
+  const avr::Settings s;
+  py::dict d;
+#define AVR_WRITE(setting, member, kind) d[#setting] = ToPython(s.member);
+  AVR_SETTINGS(AVR_WRITE)
+  AVR_CPU_SETTINGS(AVR_WRITE)
+#undef AVR_WRITE
+  return d;
 }
 
 // A volume and its transfer functions in the core's form, and their index, kept between
@@ -325,13 +321,76 @@ PYBIND11_MODULE(_core, m)
 {
   m.doc() = "The VTK-free core of adaptivevolume: integration, shader inputs, test data.";
 
-  m.def("defaults", [] { return SettingsFields().Write(); },
+  m.def("defaults", &Defaults,
     "The integrators' defaults (lengths in voxel units), as the VTK classes have them.");
-  m.def("method_name", [](int v) { return avr::MethodName(static_cast<avr::Method>(v)); });
+  m.def("settings", [] {
+      py::list out;
+      for (const avr::SettingInfo& info : avr::SettingTable)
+      {
+        out.append(py::make_tuple(
+          info.Name, avr::SettingKindNames[static_cast<int>(info.Kind)], info.CpuOnly));
+      }
+      return out;
+    },
+    "(name, kind, CPU path only) of every setting, in the VTK classes' order.");
+  // The paper's (InitialStep, MinStep, MaxStep) in voxel units, for its PAPER control.
+  auto steps = [](const avr::StepTuning& t) {
+    return py::make_tuple(t.InitialStep, t.MinStep, t.MaxStep);
+  };
+  m.attr("PAPER_CPU_STEPS") = steps(avr::PaperCpuTuning);
+  m.attr("PAPER_GPU_STEPS") = steps(avr::PaperGpuTuning);
+  m.def("method_name", [](int v) { return avr::ValueName(static_cast<avr::Method>(v)); });
   m.def("error_control_name",
-    [](int v) { return avr::ErrorControlName(static_cast<avr::ErrorControl>(v)); });
+    [](int v) { return avr::ValueName(static_cast<avr::ErrorControl>(v)); });
   m.def("placement_name",
-    [](int v) { return avr::PlacementName(static_cast<avr::RiemannPlacement>(v)); });
+    [](int v) { return avr::ValueName(static_cast<avr::RiemannPlacement>(v)); });
+  m.def("compare",
+    [](Doubles image, Doubles reference, double tolerance, const py::object& covered,
+      const py::object& evaluations) {
+      const py::ssize_t n = image.ndim() == 2 ? image.shape(0) : -1;
+      if (n < 0 || image.shape(1) != 4 || reference.ndim() != 2 || reference.shape(0) != n ||
+        reference.shape(1) != 4)
+      {
+        throw std::invalid_argument("compare needs two (pixels, 4) arrays of the same size");
+      }
+      auto perPixel = [n](const py::object& o, const char* what) {
+        Doubles a = o.is_none() ? Doubles() : Doubles(o);
+        if (!o.is_none() && (a.ndim() != 1 || a.shape(0) != n))
+        {
+          throw std::invalid_argument(std::string(what) + " needs one value per pixel");
+        }
+        return a;
+      };
+      const Doubles mask = perPixel(covered, "covered");
+      const Doubles cost = perPixel(evaluations, "evaluations");
+      const double* p = image.data();
+      const double* q = reference.data();
+      const avr::ImageError e = avr::CompareImages(
+        n, tolerance,
+        [p, q](std::int64_t i, double a[4], double b[4]) {
+          std::copy(p + 4 * i, p + 4 * i + 4, a);
+          std::copy(q + 4 * i, q + 4 * i + 4, b);
+        },
+        [&mask, &covered](std::int64_t i, const double a[4], const double b[4]) {
+          return covered.is_none() ? avr::EitherHasAlpha(a, b) : mask.data()[i] != 0.0;
+        },
+        [&cost, &evaluations](std::int64_t i) {
+          return evaluations.is_none() ? 0.0 : cost.data()[i];
+        });
+      auto four = [](const double* v) { return std::vector<double>(v, v + 4); };
+      py::dict out;
+      out["covered"] = e.Covered;
+      out["above"] = four(e.FractionAbove);
+      out["max"] = four(e.MaxError);
+      out["mean"] = four(e.MeanError);
+      out["within"] = e.FractionWithin;
+      out["mean_evaluations"] = e.MeanEvaluations;
+      return out;
+    },
+    py::arg("image"), py::arg("reference"), py::arg("tolerance"), py::arg("covered") = py::none(),
+    py::arg("evaluations") = py::none(),
+    "The error of an RGBA image (pixels, 4) against a reference, as "
+    "vtkAdaptiveVolumeImageComparison measures it (avr::CompareImages).");
   m.def("validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
     "Empty when the settings are usable, else what is wrong with them.");
   // The enumerations' values, as the VTK classes' constants.
@@ -344,8 +403,6 @@ PYBIND11_MODULE(_core, m)
   m.attr("MIDPOINT") = static_cast<int>(avr::RiemannPlacement::Midpoint);
   m.attr("STOCK") = static_cast<int>(avr::RiemannPlacement::Stock);
   m.attr("ALPHA_MAX") = AVR_ALPHA_MAX;
-  m.attr("UNSIGNED_BYTE_TEXEL_UNIT") = avr::UnsignedByteTexelUnit;
-  m.attr("SIGNED_BYTE_TEXEL_UNIT") = avr::SignedByteTexelUnit;
   m.attr("MAX_PIECES") = avr::ShaderMaxPieces;
   m.attr("MIN_TOLERANCE") = avr::ShaderMinTolerance;
   m.attr("PIECE_TEXELS") = avr::ShaderPieceTexels;
@@ -375,16 +432,15 @@ PYBIND11_MODULE(_core, m)
   py::class_<ShaderScene>(m, "ShaderScene",
     "The block grid, transfer-function pieces and texel mapping the GLSL integrator reads.")
     .def(py::init([](const ImageScene& image, const std::vector<double>& range,
-                    double texelUnit, double unitDistance) {
+                    double unitDistance) {
       if (range.size() != 2)
       {
         throw std::invalid_argument("range needs 2 values");
       }
       return ShaderScene{ avr::MakeShaderTables(
-        avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), texelUnit,
-        unitDistance) };
+        avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), unitDistance) };
     }),
-      py::arg("scene"), py::arg("range"), py::arg("texel_unit"), py::arg("unit_distance"))
+      py::arg("scene"), py::arg("range"), py::arg("unit_distance"))
     .def_property_readonly("block_count",
       [](const ShaderScene& s) {
         const glm::ivec3& b = s.Tables.BlockCount;

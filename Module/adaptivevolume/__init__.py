@@ -18,8 +18,6 @@ vtkOpenGLGPUVolumeRayCastMapper with the same methods, defaults and GLSL. Both v
 """
 import importlib.util
 
-from ._compare import compare  # noqa: F401
-
 if importlib.util.find_spec(__name__ + ".AdaptiveVolumeRendering") is not None:
     from ._compiled_variant import *  # noqa: F401,F403
 else:

@@ -4,24 +4,44 @@ import signal
 import threading
 
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.numpy_support import vtk_to_numpy
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkSMPTools
+from vtkmodules.vtkCommonDataModel import vtkImageData
 
 from . import AdaptiveVolumeData, AdaptiveVolumeRendering
 from .AdaptiveVolumeData import *  # noqa: F401,F403
 from .AdaptiveVolumeRendering import *  # noqa: F401,F403
 from .AdaptiveVolumeData import vtkAdaptiveVolumePresets, vtkMarschnerLobbSource
-from .AdaptiveVolumeRendering import vtkAdaptiveVolumeFloatCapture, vtkAdaptiveVolumeIntegrator
+from .AdaptiveVolumeRendering import (vtkAdaptiveVolumeFloatCapture,
+                                      vtkAdaptiveVolumeImageComparison,
+                                      vtkAdaptiveVolumeIntegrator)
 
 # The compiled classes, and the functions both variants have.
 __all__ = [name for module in (AdaptiveVolumeData, AdaptiveVolumeRendering)
            for name in dir(module) if name.startswith("vtk")] + [
-    "COMPILED", "REFERENCE", "ImageIntegrator", "apply_preset", "attach", "capture_float",
-    "integrate_image", "marschner_lobb"]
+    "COMPILED", "REFERENCE", "SETTINGS", "CPU_SETTINGS", "PAPER_STEPS", "ImageIntegrator",
+    "apply_preset", "attach", "capture_float", "compare", "integrate_image", "marschner_lobb"]
 
 COMPILED = True
 REFERENCE = vtkAdaptiveVolumeIntegrator.REFERENCE  # the CPU path's certified integrator
+# The settings' names (the core's one list): both classes', and the CPU path's only.
+_NAMES = [vtkAdaptiveVolumeIntegrator.GetSettingName(i)
+          for i in range(vtkAdaptiveVolumeIntegrator.GetNumberOfSettings())]
+SETTINGS = tuple(_NAMES[:vtkAdaptiveVolumeIntegrator.GetNumberOfSharedSettings()])
+CPU_SETTINGS = tuple(_NAMES[len(SETTINGS):])
+
+
+def _paper_steps(tuning):
+    steps = [0.0, 0.0, 0.0]
+    vtkAdaptiveVolumeIntegrator.GetPaperSteps(tuning, steps)
+    return tuple(steps)
+
+
+# The paper's (InitialStep, MinStep, MaxStep) for its PAPER control, CPU and GPU tunings.
+PAPER_STEPS = {"cpu": _paper_steps(vtkAdaptiveVolumeIntegrator.PAPER_CPU_STEPS),
+               "gpu": _paper_steps(vtkAdaptiveVolumeIntegrator.PAPER_GPU_STEPS)}
 
 
 def attach(volume):
@@ -30,9 +50,7 @@ def attach(volume):
 
 
 # The integrator's settings by their VTK names, and their defaults.
-_SETTINGS = ("IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
-             "InitialStep", "MinStep", "MaxStep", "RiemannStep", "ReferenceTolerance",
-             "MaxStepsPerRay")
+_SETTINGS = SETTINGS + CPU_SETTINGS
 _DEFAULTS = {name: getattr(vtkAdaptiveVolumeIntegrator(), "Get" + name)() for name in _SETTINGS}
 
 
@@ -114,6 +132,43 @@ def _update_interruptible(algorithm):
         raise KeyboardInterrupt
     if errors:
         raise ValueError(errors[-1].split("): ", 1)[-1])  # the text after "class (address): "
+
+
+def compare(image, reference, tolerance, covered=None, evaluations=None):
+    """The error of an RGBA image (pixels, 4) against a reference, measured by
+    vtkAdaptiveVolumeImageComparison (the core's rule): per channel R, G, B, A over the covered
+    pixels (default: where either image has alpha) the fraction above the tolerance ("above",
+    NaN counted there), the "max" and "mean" error; "within", the fraction within it in every
+    channel, and "mean_evaluations" of the image's evaluations if given. VTK's error, if any,
+    as ValueError."""
+    def as_image(rgba, counts):
+        rgba = np.asarray(rgba, np.float64)
+        data = vtkImageData()
+        data.SetDimensions(max(len(rgba), 1), 1, 1)
+        data.GetPointData().SetScalars(numpy_to_vtk(rgba.reshape(len(rgba), -1), deep=True))
+        if counts is not None:
+            array = numpy_to_vtk(np.asarray(counts, np.float64).ravel(), deep=True)
+            array.SetName("Evaluations")
+            data.GetPointData().AddArray(array)
+        return data
+
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(message.strip())
+
+    comparison = vtkAdaptiveVolumeImageComparison()
+    comparison.AddObserver("ErrorEvent", on_error)
+    if not comparison.Compare(as_image(image, evaluations), as_image(reference, covered),
+                              tolerance):
+        raise ValueError(errors[-1].split("): ", 1)[-1] if errors else "compare failed")
+    return {"covered": comparison.GetCoveredPixels(),
+            "above": [comparison.GetFractionAbove(c) for c in range(4)],
+            "max": [comparison.GetMaxError(c) for c in range(4)],
+            "mean": [comparison.GetMeanError(c) for c in range(4)],
+            "within": comparison.GetFractionWithin(),
+            "mean_evaluations": comparison.GetMeanEvaluations()}
 
 
 def integrate_image(image, prop, camera, width, height, threads=0, **settings):

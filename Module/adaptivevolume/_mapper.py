@@ -39,8 +39,9 @@ _DEFAULTS = _core.defaults()
 _ENUMS = {"IntegrationMethod": (_core.RIEMANN, _core.DECOUPLED),
           "ErrorControl": (_core.BUDGET, _core.PAPER),
           "RiemannPlacement": (_core.MIDPOINT, _core.STOCK)}
-_UNIFORM_SETTINGS = ("Tolerance", "InitialStep", "MinStep", "MaxStep", "RiemannStep",
-                     "MaxStepsPerRay")
+# The others (the core's one list of settings, less the CPU path's own), by kind.
+_UNIFORM_SETTINGS = {name: kind for name, kind, cpu_only in _core.settings()
+                     if not cpu_only and kind != "enumeration"}
 
 
 def _shader_sources():
@@ -67,7 +68,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
 
     def __init__(self):
         super().__init__()
-        self._settings = {name: _DEFAULTS[name] for name in tuple(_ENUMS) + _UNIFORM_SETTINGS}
+        self._settings = {name: _DEFAULTS[name] for name in tuple(_ENUMS) + tuple(_UNIFORM_SETTINGS)}
         self._valid = dict(self._settings)
         self._exact = True
         self._evaluations = False
@@ -164,8 +165,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                  "ErrorControl: %s" % self.GetErrorControlAsString(),
                  "RiemannPlacement: %s" % _core.placement_name(s["RiemannPlacement"])]
         lines += ["%s: %s%s" % (name, s[name] if isinstance(s[name], int) else "%g" % s[name],
-                                " voxels" if name.endswith("Step") else "")
-                  for name in _UNIFORM_SETTINGS]
+                                " voxels" if kind == "length" else "")
+                  for name, kind in _UNIFORM_SETTINGS.items()]
         lines += ["ExactInterpolation: %s" % ("On" if self._exact else "Off"),
                   "EvaluationOutput: %s" % ("On" if self._evaluations else "Off"),
                   "FallbackReason: %s" % (self._fallback or "(none)")]
@@ -262,7 +263,6 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         prop = volume.GetProperty()
         if self._cache.update(image, prop, self._selected_scalars(image)[0]):
             self._scene = _core.ShaderScene(self._cache.scene, self._cache.range,
-                                            self._cache.texel_unit,
                                             prop.GetScalarOpacityUnitDistance(0))
             self._textures_window = None
         if self._textures_window is not window:
@@ -394,8 +394,8 @@ def _settings_accessors(name, kind, low=None, high=None):
     return get, set
 
 
-for _name in _UNIFORM_SETTINGS:
-    _get, _set = _settings_accessors(_name, int if _name == "MaxStepsPerRay" else float)
+for _name, _kind in _UNIFORM_SETTINGS.items():
+    _get, _set = _settings_accessors(_name, int if _kind == "count" else float)
     setattr(vtkAdaptiveVolumeMapper, "Get" + _name, _get)
     setattr(vtkAdaptiveVolumeMapper, "Set" + _name, _set)
 for _name, (_low, _high) in _ENUMS.items():

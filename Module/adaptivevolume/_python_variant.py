@@ -12,11 +12,17 @@ from . import _core, _scene
 from ._mapper import vtkAdaptiveVolumeMapper
 
 # The Python class, and the functions both variants have.
-__all__ = ["vtkAdaptiveVolumeMapper", "COMPILED", "REFERENCE", "ImageIntegrator", "apply_preset",
-           "attach", "capture_float", "integrate_image", "marschner_lobb"]
+__all__ = ["vtkAdaptiveVolumeMapper", "COMPILED", "REFERENCE", "SETTINGS", "CPU_SETTINGS",
+           "PAPER_STEPS", "ImageIntegrator", "apply_preset", "attach", "capture_float",
+           "compare", "integrate_image", "marschner_lobb"]
 
 COMPILED = False
 REFERENCE = _core.REFERENCE  # IntegrationMethod of the CPU path's certified integrator
+# The settings' names (the core's one list): both classes', and the CPU path's only.
+SETTINGS = tuple(name for name, _, cpu_only in _core.settings() if not cpu_only)
+CPU_SETTINGS = tuple(name for name, _, cpu_only in _core.settings() if cpu_only)
+# The paper's (InitialStep, MinStep, MaxStep) for its PAPER control, CPU and GPU tunings.
+PAPER_STEPS = {"cpu": _core.PAPER_CPU_STEPS, "gpu": _core.PAPER_GPU_STEPS}
 
 
 def attach(volume):
@@ -45,6 +51,18 @@ class ImageIntegrator:
         rgba, evaluations, truncated = self._cache.scene.integrate(
             _scene.ndc_to_world(camera, width, height), width, height, settings, self.threads)
         return rgba.reshape(-1, 4), evaluations.reshape(-1), truncated
+
+
+def compare(image, reference, tolerance, covered=None, evaluations=None):
+    """The error of an RGBA image (pixels, 4) against a reference, as
+    vtkAdaptiveVolumeImageComparison measures it (the core's rule): per channel R, G, B, A over
+    the covered pixels (default: where either image has alpha) the fraction above the
+    tolerance ("above", NaN counted there), the "max" and "mean" error; "within", the fraction
+    within it in every channel, and "mean_evaluations" of the image's evaluations if given."""
+    def per_pixel(values):
+        return None if values is None else np.asarray(values, np.float64).ravel()
+    return _core.compare(np.asarray(image, np.float64), np.asarray(reference, np.float64),
+                         tolerance, per_pixel(covered), per_pixel(evaluations))
 
 
 def integrate_image(image, prop, camera, width, height, threads=0, **settings):

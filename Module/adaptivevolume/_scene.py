@@ -8,13 +8,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from . import _core
 
-# GL normalises 8-bit integer texels by these (VTK 9 reads them as k / 256: the GLSL corrects).
-TEXEL_UNITS = {np.dtype(np.uint8): _core.UNSIGNED_BYTE_TEXEL_UNIT,
-               np.dtype(np.int8): _core.SIGNED_BYTE_TEXEL_UNIT}
-
-
 def read_field(image, scalars):
-    """(scalars (nz, ny, nx) in their own type, origin, spacing, range, texel unit) of a
+    """(scalars (nz, ny, nx) in their own type, origin, spacing, range) of a
     vtkImageData and its point array scalars (None if it has none); raises ValueError with
     the compiled module's messages on what it cannot integrate."""
     dims = image.GetDimensions()
@@ -33,8 +28,7 @@ def read_field(image, scalars):
     values = raw.reshape(dims[2], dims[1], dims[0])  # a view: the core reads it in place
     extent, origin, spacing = image.GetExtent(), image.GetOrigin(), image.GetSpacing()
     start = [origin[k] + extent[2 * k] * spacing[k] for k in range(3)]
-    return (values, start, list(spacing), list(scalars.GetRange(0)),
-            TEXEL_UNITS.get(raw.dtype, 0.0))
+    return values, start, list(spacing), list(scalars.GetRange(0))
 
 
 def _nodes(function, columns):
@@ -86,7 +80,6 @@ class SceneCache:
         self._key = None
         self.scene = None
         self.range = None
-        self.texel_unit = 0.0
 
     def update(self, image, prop, scalars=None):
         """scalars: the point array to integrate (default: the image's active scalars)."""
@@ -97,7 +90,7 @@ class SceneCache:
         key = (id(image), image.GetMTime(), id(scalars), id(prop), prop.GetMTime(),
                nearest(prop))
         if key != self._key:
-            values, origin, spacing, self.range, self.texel_unit = read_field(image, scalars)
+            values, origin, spacing, self.range = read_field(image, scalars)
             opacity, clamp_opacity, color, clamp_color, unit = read_transfer(prop)
             self.scene = _core.ImageScene(values, origin, spacing, nearest(prop), opacity,
                                           clamp_opacity, color, clamp_color, unit)

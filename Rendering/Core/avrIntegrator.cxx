@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace avr
 {
@@ -198,7 +199,7 @@ void outerIntegral(const Scene& scene, const Ray& ray, const Settings& settings,
 } // namespace
 
 //------------------------------------------------------------------------------
-const char* MethodName(Method method)
+const char* ValueName(Method method)
 {
   switch (method)
   {
@@ -215,24 +216,36 @@ const char* MethodName(Method method)
 }
 
 //------------------------------------------------------------------------------
-const char* ErrorControlName(ErrorControl control)
+const char* ValueName(ErrorControl control)
 {
   return control == ErrorControl::Budget ? "Budget" : "Paper";
 }
 
 //------------------------------------------------------------------------------
-const char* PlacementName(RiemannPlacement placement)
+const char* ValueName(RiemannPlacement placement)
 {
   return placement == RiemannPlacement::Midpoint ? "Midpoint" : "Stock";
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+template <SettingKind Kind, class V>
+void ToWorld(V& value, double voxel)
+{
+  if constexpr (Kind == SettingKind::Length)
+  {
+    value *= voxel;
+  }
+}
+} // namespace
+
 Settings InWorldLengths(Settings s, double voxel)
 {
-  s.InitialStep *= voxel;
-  s.MinStep *= voxel;
-  s.MaxStep *= voxel;
-  s.RiemannStep *= voxel;
+#define AVR_TO_WORLD(name, member, kind) ToWorld<SettingKind::kind>(s.member, voxel);
+  AVR_SETTINGS(AVR_TO_WORLD)
+  AVR_CPU_SETTINGS(AVR_TO_WORLD)
+#undef AVR_TO_WORLD
   return s;
 }
 
@@ -240,18 +253,34 @@ Settings InWorldLengths(Settings s, double voxel)
 std::string Validate(const Settings& s)
 {
   std::ostringstream why;
-  auto positive = [&why](const char* name, double v) {
-    if (!(v > 0.0) || !std::isfinite(v))
+  // Each setting by its kind: reals and lengths positive and finite, enumerations in range,
+  // counts at least 1.
+  auto check = [&why](const char* name, auto v) {
+    using V = decltype(v);
+    if constexpr (std::is_enum_v<V>)
     {
-      why << name << " must be positive and finite (got " << v << "). ";
+      if (static_cast<int>(v) < 0 || static_cast<int>(v) > LastValue(v))
+      {
+        why << name << " must be one of 0.." << LastValue(v) << " (got " << static_cast<int>(v)
+            << "). ";
+      }
+    }
+    else if constexpr (std::is_floating_point_v<V>)
+    {
+      if (!(v > 0.0) || !std::isfinite(v))
+      {
+        why << name << " must be positive and finite (got " << v << "). ";
+      }
+    }
+    else if (v < 1)
+    {
+      why << name << " must be at least 1 (got " << v << "). ";
     }
   };
-  positive("Tolerance", s.Tolerance);
-  positive("InitialStep", s.InitialStep);
-  positive("MinStep", s.MinStep);
-  positive("MaxStep", s.MaxStep);
-  positive("RiemannStep", s.RiemannStep);
-  positive("ReferenceTolerance", s.ReferenceTolerance);
+#define AVR_CHECK(name, member, kind) check(#name, s.member);
+  AVR_SETTINGS(AVR_CHECK)
+  AVR_CPU_SETTINGS(AVR_CHECK)
+#undef AVR_CHECK
   if (s.Tolerance >= 1.0)
   {
     why << "Tolerance must be below 1, the whole range of a channel (got " << s.Tolerance << "). ";
@@ -261,17 +290,6 @@ std::string Validate(const Settings& s)
     why << "ReferenceTolerance must be at least " << MinReferenceTolerance
         << ", what double precision resolves (got " << s.ReferenceTolerance << "). ";
   }
-  auto enumeration = [&why](const char* name, int v, int last) {
-    if (v < 0 || v > last)
-    {
-      why << name << " must be one of 0.." << last << " (got " << v << "). ";
-    }
-  };
-  enumeration("IntegrationMethod", static_cast<int>(s.IntegrationMethod),
-    static_cast<int>(Method::Reference));
-  enumeration("ErrorControl", static_cast<int>(s.Control), static_cast<int>(ErrorControl::Paper));
-  enumeration("RiemannPlacement", static_cast<int>(s.Placement),
-    static_cast<int>(RiemannPlacement::Stock));
   if (why.tellp() == 0)
   {
     if (s.MinStep > s.MaxStep)
@@ -292,10 +310,6 @@ std::string Validate(const Settings& s)
       why << "InitialStep (" << s.InitialStep << ") lies outside [MinStep, MaxStep] = ["
           << s.MinStep << ", " << s.MaxStep << "]. ";
     }
-  }
-  if (s.MaxStepsPerRay < 1)
-  {
-    why << "MaxStepsPerRay must be at least 1 (got " << s.MaxStepsPerRay << "). ";
   }
   std::string text = why.str();
   if (!text.empty())

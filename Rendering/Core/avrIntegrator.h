@@ -51,6 +51,57 @@ struct Settings
   int MaxStepsPerRay = 1000000;
 };
 
+/// Every setting once: X(Name, Member, Kind), Name being the VTK classes' accessor and the
+/// Python dictionaries' key, Member the field above, Kind what it holds (SettingKind). From it
+/// follow the VTK classes' defaults, reading and printing (vtkAdaptiveVolumeSettings.h), the
+/// conversion to world lengths and the validation here, and the Python package's dictionaries
+/// and accessors (SettingTable). The VTK headers declare each accessor, as VTK's wrapping and
+/// documentation need; the Python tests hold both classes to this list. ReferenceTolerance is
+/// the CPU path's only.
+#define AVR_SETTINGS(X)                                                                        \
+  X(IntegrationMethod, IntegrationMethod, Enumeration)                                         \
+  X(ErrorControl, Control, Enumeration)                                                        \
+  X(RiemannPlacement, Placement, Enumeration)                                                  \
+  X(Tolerance, Tolerance, Real)                                                                \
+  X(InitialStep, InitialStep, Length)                                                          \
+  X(MinStep, MinStep, Length)                                                                  \
+  X(MaxStep, MaxStep, Length)                                                                  \
+  X(RiemannStep, RiemannStep, Length)                                                          \
+  X(MaxStepsPerRay, MaxStepsPerRay, Count)
+#define AVR_CPU_SETTINGS(X) X(ReferenceTolerance, ReferenceTolerance, Real)
+
+enum class SettingKind
+{
+  Enumeration, // one of the VTK classes' int constants, 0 .. LastValue
+  Real,
+  Length, // in voxel units in the VTK classes and the Python dictionaries, a world length here
+  Count
+};
+inline constexpr const char* SettingKindNames[] = { "enumeration", "real", "length", "count" };
+
+/// The table as data, for code that walks it at run time.
+struct SettingInfo
+{
+  const char* Name;
+  SettingKind Kind;
+  bool CpuOnly;
+};
+#define AVR_SETTING_INFO(name, member, kind) SettingInfo{ #name, SettingKind::kind, false },
+#define AVR_CPU_SETTING_INFO(name, member, kind) SettingInfo{ #name, SettingKind::kind, true },
+inline constexpr SettingInfo SettingTable[] = { AVR_SETTINGS(AVR_SETTING_INFO)
+    AVR_CPU_SETTINGS(AVR_CPU_SETTING_INFO) };
+#undef AVR_SETTING_INFO
+#undef AVR_CPU_SETTING_INFO
+
+/// The last value of each enumeration (the first is 0), and the names the VTK classes print
+/// and return.
+constexpr int LastValue(Method) { return static_cast<int>(Method::Reference); }
+constexpr int LastValue(ErrorControl) { return static_cast<int>(ErrorControl::Paper); }
+constexpr int LastValue(RiemannPlacement) { return static_cast<int>(RiemannPlacement::Stock); }
+const char* ValueName(Method method);
+const char* ValueName(ErrorControl control);
+const char* ValueName(RiemannPlacement placement);
+
 /// Steps (h0, h_min, h_max) in voxel units, and the paper's two tunings of them for the PAPER
 /// control, for reproduction: its CPU setting and its GPU one.
 struct StepTuning
@@ -61,11 +112,6 @@ struct StepTuning
 };
 constexpr StepTuning PaperCpuTuning{ 0.5, 0.1, 2.0 };
 constexpr StepTuning PaperGpuTuning{ 0.5, 0.4, 4.0 };
-
-/// The names the VTK classes print and return for the enumerations.
-const char* MethodName(Method method);
-const char* ErrorControlName(ErrorControl control);
-const char* PlacementName(RiemannPlacement placement);
 
 /// Settings given in voxel units (as the VTK classes take them) in world lengths: the step
 /// lengths times \p voxel, the smallest spacing.

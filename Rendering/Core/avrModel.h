@@ -69,6 +69,7 @@ public:
   const glm::dvec3& GetOrigin() const { return this->Origin; }
   const glm::dvec3& GetSpacing() const { return this->Spacing; }
   bool GetNearest() const { return this->Nearest; }
+  ScalarType GetScalarType() const { return this->Scalars.Type; }
   double GetVoxelSize() const; // the smallest spacing: the length of one "voxel unit"
 
   /// World-space box that rays are clipped to. An axis with one point has a slab one spacing

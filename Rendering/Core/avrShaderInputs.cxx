@@ -49,8 +49,25 @@ std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSourc
 }
 
 //------------------------------------------------------------------------------
-ShaderTables MakeShaderTables(
-  const Scene& scene, const double range[2], double texelUnit, double unitDistance)
+double ShaderTexelUnit(ScalarType type)
+{
+  switch (type)
+  {
+    case ScalarType::UInt8:
+      return 255.0;
+    case ScalarType::Int8:
+      return 127.0;
+    case ScalarType::UInt16:
+      return 65535.0;
+    case ScalarType::Int16:
+      return 32767.0;
+    default:
+      return 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double unitDistance)
 {
   const Volume& field = *scene.Field;
   const TransferFunction& transfer = *scene.Transfer;
@@ -110,6 +127,7 @@ ShaderTables MakeShaderTables(
     }
   }
   t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
+  const double texelUnit = ShaderTexelUnit(field.GetScalarType());
   t.TexelMap[0] = static_cast<float>(texelUnit / span);
   t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
   t.UnitDistance = unitDistance;

@@ -43,10 +43,13 @@ std::string ShaderPrecisionWarning(const Volume& field);
 /// Empty where the shader integrates at \p tolerance, else what it does instead.
 std::string ShaderToleranceWarning(double tolerance);
 
-/// What GL normalises an 8-bit integer texel by (k / 255 unsigned, k / 127 signed); VTK 9
-/// reads such texels as k / 256, and the shader corrects that (avr_texelMap).
-constexpr double UnsignedByteTexelUnit = 255.0;
-constexpr double SignedByteTexelUnit = 127.0;
+/// What GL normalises a texel of 8- and 16-bit integers by, which VTK uploads as such (k / 255
+/// unsigned, k / 127 signed, k / 65535, k / 32767), or 0 for the types VTK uploads as float.
+/// VTK 9.1 maps unsigned 8- and 16-bit texels to its table as if GL divided by 2^n (k / 256:
+/// 0.4% of the range off; 1.5e-5 of it for 16 bits, measured 7e-4 against the CPU path on the
+/// spike and 0.01 in optically thick uint16 cells); the shader maps every normalised type
+/// itself, exactly, whatever a VTK version does (avr_texelMap).
+double ShaderTexelUnit(ScalarType type);
 
 /// What chooses the GLSL that is compiled (everything else is a uniform).
 struct ShaderSwitches
@@ -115,10 +118,8 @@ constexpr double ShaderNearOffsetShare = 1e-3;
 constexpr double ShaderNearOffsetMinimum = 1000.0 * 1.1920928955078125e-7;
 constexpr double ShaderNearSlack = 2.0;
 
-/// \p range is the data range VTK's tables span; \p texelUnit the value GL normalises an
-/// integer texel by (one of the two above for 8-bit data, 0 for other types).
-ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double texelUnit,
-  double unitDistance);
+/// \p range is the data range VTK's tables span.
+ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double unitDistance);
 
 /// A uniform's name and value (a scalar, a vector of 2 or 3, or an array of floats).
 struct ShaderUniform

@@ -29,8 +29,9 @@ uniform float avr_maxStep;
 uniform float avr_riemannStep;
 uniform int avr_maxStepsPerRay;
 uniform vec3 avr_dimensions;   // points per axis
-// Texel to table coordinate for 8-bit data (scale, bias), else (0, 0): VTK 9.1 reads an 8-bit
-// texel k / 255 as k / 256 (0.4% of the range off); other types are right to 1e-5.
+// Texel to table coordinate (scale, bias) for 8- and 16-bit integers, which GL normalises,
+// else (0, 0): VTK 9.1 reads an unsigned texel k / 255 as k / 256 (0.4% of the range off;
+// 1.5e-5 for 16 bits), avr::ShaderTexelUnit.
 uniform vec2 avr_texelMap;
 uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset length
 // The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x

@@ -59,10 +59,9 @@ import avr_benchmark_report as report
 RIEMANN_STEPS = (4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.025)
 TOLERANCES = (0.01, 0.005, 0.001)
 # (h0, h_min, h_max) in voxels: the paper's CPU setting and its GPU tuning, under the paper
-# control (the core's avr::PaperCpuTuning and PaperGpuTuning, which the Python package does not
-# expose: written again here); the budget control runs at the classes' defaults ("default",
-# set below).
-TUNINGS = {"cpu": (0.5, 0.1, 2.0), "gpu": (0.5, 0.4, 4.0)}
+# control (the core's, through the package); the budget control runs at the classes' defaults
+# ("default", set below).
+TUNINGS = dict(adaptivevolume.PAPER_STEPS)
 PAPER_TUNINGS = tuple(TUNINGS)
 BASELINE_STEP = 0.1  # every time is also a ratio to Riemann at this step on the same path
 # The paper's tables judge every row at one epsilon; fixed-step rows here are judged at this one.
@@ -86,8 +85,7 @@ SHARPNESS_PEAK = 0.6
 
 PATHS = ("CPU", "GL")
 # The GL mapper's settings by their VTK names, and their defaults (the class's own).
-MAPPER_SETTINGS = ("IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
-                   "InitialStep", "MinStep", "MaxStep", "RiemannStep")
+MAPPER_SETTINGS = adaptivevolume.SETTINGS
 METHODS = {"Riemann": vtkAdaptiveVolumeMapper.RIEMANN, "Coupled": vtkAdaptiveVolumeMapper.COUPLED,
            "Decoupled": vtkAdaptiveVolumeMapper.DECOUPLED, "Reference": adaptivevolume.REFERENCE}
 CONTROLS = {"budget": vtkAdaptiveVolumeMapper.BUDGET, "paper": vtkAdaptiveVolumeMapper.PAPER}

@@ -6,8 +6,13 @@
 //   within epsilon + avrtest::FloatFloor of the reference in every channel, at epsilon = 0.01,
 //   0.005 and 0.001, with no truncated ray, at the CPU path's cost on average (the share of
 //   pixels whose rays took the very same steps is printed);
-// - the paper control gives the CPU path's image of that control, ray for ray.
+// - the paper control gives the CPU path's image of that control, ray for ray;
+// - the same midpoint sum agrees to float on every scalar type VTK uploads in its own way
+//   (8- and 16-bit integers as normalised texels, the others as float), on the spike.
 #include "avrMapperTestScene.h"
+
+#include "vtkImageShiftScale.h"
+#include "vtkType.h"
 
 namespace
 {
@@ -99,6 +104,47 @@ int Check(const char* name, vtkImageData* data, const char* preset, int size, bo
   scene.Mapper->SetErrorControlToBudget();
   return failures;
 }
+
+// The midpoint floor with \p data's values spread over each type's range (measured before the
+// shader mapped 16-bit texels itself: 7.0e-4 on unsigned short here).
+int CheckScalarTypes(vtkImageData* data)
+{
+  struct Type
+  {
+    int Id;
+    double Low, High;
+  };
+  const Type types[] = { { VTK_UNSIGNED_CHAR, 0, VTK_UNSIGNED_CHAR_MAX },
+    { VTK_SIGNED_CHAR, VTK_SIGNED_CHAR_MIN + 1, VTK_SIGNED_CHAR_MAX },
+    { VTK_UNSIGNED_SHORT, 0, VTK_UNSIGNED_SHORT_MAX },
+    { VTK_SHORT, VTK_SHORT_MIN + 1, VTK_SHORT_MAX }, { VTK_INT, -1e6, 1e6 },
+    { VTK_FLOAT, -1.0, 1.0 } };
+  double range[2];
+  data->GetPointData()->GetScalars()->GetRange(range);
+  int failures = 0;
+  for (const Type& type : types)
+  {
+    vtkNew<vtkImageShiftScale> cast;
+    cast->SetInputData(data);
+    cast->SetOutputScalarType(type.Id);
+    cast->SetShift(-range[0] + type.Low * (range[1] - range[0]) / (type.High - type.Low));
+    cast->SetScale((type.High - type.Low) / (range[1] - range[0]));
+    cast->ClampOverflowOn();
+    cast->Update();
+    vtkImageData* typed = cast->GetOutput();
+    avrtest::Scene scene(typed, avrtest::Property("MarschnerLobbSpike", typed), 32, 32);
+    scene.View(30.0, 20.0, true);
+    scene.Mapper->SetIntegrationMethodToRiemann();
+    scene.Mapper->SetRiemannStep(0.1);
+    scene.Mapper->SetTolerance(1e-5);
+    const double floor = avrtest::MaxDifference(scene.Colour(), Cpu(scene, scene.Mapper));
+    const bool ok = floor <= MidpointFloorBound;
+    std::printf("  %-14s floor: GPU vs CPU, Riemann h = 0.1: max %.2e %s\n",
+      typed->GetScalarTypeAsString(), floor, ok ? "" : "FAILED");
+    failures += ok ? 0 : 1;
+  }
+  return failures;
+}
 } // namespace
 
 int TestAdaptiveVolumeMapperAgreement(int, char*[])
@@ -108,6 +154,8 @@ int TestAdaptiveVolumeMapperAgreement(int, char*[])
   failures += Check("MRI head (ch2)", avrtest::Head(), "MRIHead", 48, true);
   failures += Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSpike", 48, true);
   failures += Check("Marschner-Lobb 64^3", ml, "OpaqueBand", 48, true);
+  std::printf("Marschner-Lobb 32^3 in each scalar type, MarschnerLobbSpike, 32 x 32, parallel\n");
+  failures += CheckScalarTypes(avrtest::MarschnerLobb(32));
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
 }

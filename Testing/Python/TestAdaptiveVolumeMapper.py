@@ -17,7 +17,7 @@ import time
 import unittest
 
 import numpy as np
-from vtkmodules.vtkCommonCore import (VTK_OBJECT, vtkCommand, vtkFileOutputWindow,
+from vtkmodules.vtkCommonCore import (VTK_OBJECT, VTK_SIGNED_CHAR, vtkCommand, vtkFileOutputWindow,
                                       vtkOutputWindow, vtkVersion, vtkWeakReference)
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
@@ -38,6 +38,7 @@ from adaptivevolume import vtkAdaptiveVolumeMapper
 BASELINES, TEMPORARY = (os.path.abspath(p) for p in sys.argv[1:3])
 THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
 FLOAT_FLOOR = 2e-4  # as the C++ tests (avrMapperTestScene.h)
+MIDPOINT_FLOOR = 1e-4  # GPU against CPU, the same midpoint sum (TestAdaptiveVolumeMapperAgreement)
 REFERENCE = adaptivevolume.REFERENCE
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"  # Debian's mricron-data
 HEAD_PIXELS = 48
@@ -123,6 +124,30 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
             vtkVersion.GetVTKVersion(), "compiled" if adaptivevolume.COMPILED else "Python",
             cls.window.GetClassName()))
 
+    def oblique_renderer(self, volume, pixels):
+        """A renderer of its own in the window, pixels square, drawing volume in the parallel
+        oblique view of TestAdaptiveVolumeMapperAgreement (azimuth 30, elevation 20)."""
+        renderer = vtkRenderer()
+        renderer.AddVolume(volume)
+        self.window.RemoveRenderer(self.renderer)
+        self.window.AddRenderer(renderer)
+        self.window.SetSize(pixels, pixels)
+        camera = renderer.GetActiveCamera()
+        camera.ParallelProjectionOn()
+        renderer.ResetCamera()
+        camera.Azimuth(30.0)
+        camera.Elevation(20.0)
+        camera.OrthogonalizeViewUp()
+        renderer.ResetCamera()
+        renderer.ResetCameraClippingRange()
+        return renderer
+
+    def restore_renderer(self, renderer):
+        """The window as the other tests have it."""
+        self.window.RemoveRenderer(renderer)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(200, 200)
+
     def test_0_window(self):
         if adaptivevolume.COMPILED:
             return  # Debian's VTK 9.1 renders through X (Xvfb)
@@ -147,6 +172,17 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         for line in ("IntegrationMethod: Coupled", "Tolerance: 0.005", "MinStep: 0.1 voxels",
                      "MaxStepsPerRay: 1000000", "ExactInterpolation: On"):
             self.assertIn(line, printed)
+        # The core's one list of settings: each on the mapper and printed, the CPU path's own
+        # not; the paper's two tunings as its slides give them.
+        self.assertEqual(len(adaptivevolume.SETTINGS), 9)
+        self.assertEqual(adaptivevolume.CPU_SETTINGS, ("ReferenceTolerance",))
+        for name in adaptivevolume.SETTINGS:
+            self.assertTrue(hasattr(m, "Set" + name) and hasattr(m, "Get" + name), name)
+            self.assertIn("\n  %s: " % name, printed)
+        for name in adaptivevolume.CPU_SETTINGS:
+            self.assertFalse(hasattr(m, "Set" + name), name)
+        self.assertEqual(adaptivevolume.PAPER_STEPS, {"cpu": (0.5, 0.1, 2.0),
+                                                      "gpu": (0.5, 0.4, 4.0)})
 
     def test_2_tags(self):
         """VTK's template still has the tags the GLSL goes into (the composed source shows
@@ -271,19 +307,8 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         reader.Update()
         head = reader.GetOutput()
         prop, mapper, volume = adaptive_volume(head, "MRIHead")
-        renderer = vtkRenderer()
-        renderer.AddVolume(volume)
-        self.window.RemoveRenderer(self.renderer)
-        self.window.AddRenderer(renderer)
-        self.window.SetSize(HEAD_PIXELS, HEAD_PIXELS)
+        renderer = self.oblique_renderer(volume, HEAD_PIXELS)
         camera = renderer.GetActiveCamera()
-        camera.ParallelProjectionOn()
-        renderer.ResetCamera()
-        camera.Azimuth(30.0)
-        camera.Elevation(20.0)
-        camera.OrthogonalizeViewUp()
-        renderer.ResetCamera()
-        renderer.ResetCameraClippingRange()
         eps = 0.005
         reference, counted, _ = adaptivevolume.integrate_image(
             head, prop, camera, HEAD_PIXELS, HEAD_PIXELS, IntegrationMethod=REFERENCE)
@@ -291,9 +316,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         _, cpu_evaluations, _ = adaptivevolume.integrate_image(
             head, prop, camera, HEAD_PIXELS, HEAD_PIXELS, Tolerance=eps)
         image, evaluations, truncated = adaptivevolume.capture_float(renderer, mapper)
-        self.window.RemoveRenderer(renderer)
-        self.window.AddRenderer(self.renderer)
-        self.window.SetSize(200, 200)
+        self.restore_renderer(renderer)
         result = adaptivevolume.compare(image, reference, eps + FLOAT_FLOOR, covered)
         within = [1.0 - a for a in result["above"]]
         print("head, eps %g: within eps + %g: R %.2f%% G %.2f%% B %.2f%% A %.2f%%; evaluations "
@@ -305,6 +328,37 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.assertEqual(truncated, 0)
         self.assertLess(abs(evaluations[covered].mean() / cpu_evaluations[covered].mean()
                             - 1.0), 0.1)
+
+    def test_12_scalar_types(self):
+        """The same midpoint sum on both paths, to float, on every scalar type VTK uploads in
+        its own way (8- and 16-bit integers as texels GL normalises, which the GLSL maps
+        itself), on the spike, as TestAdaptiveVolumeMapperAgreement."""
+        ml = adaptivevolume.marschner_lobb(32)
+        values = numpy_support.vtk_to_numpy(ml.GetPointData().GetScalars())
+        unit = (values - values.min()) / (values.max() - values.min())
+        pixels = 32
+        for dtype, low, high in ((np.uint8, 0, 255), (np.int8, -127, 127), (np.uint16, 0, 65535),
+                                 (np.int16, -32767, 32767), (np.int32, -1e6, 1e6),
+                                 (np.float32, -1.0, 1.0)):
+            typed = vtkImageData()
+            typed.CopyStructure(ml)
+            array = numpy_to_vtk(np.round(low + (high - low) * unit).astype(dtype)
+                                 if np.issubdtype(dtype, np.integer)
+                                 else (low + (high - low) * unit).astype(dtype), deep=True,
+                                 array_type=VTK_SIGNED_CHAR if dtype == np.int8 else None)
+            typed.GetPointData().SetScalars(array)
+            prop, mapper, volume = adaptive_volume(typed, "MarschnerLobbSpike")
+            mapper.SetIntegrationMethod(vtkAdaptiveVolumeMapper.RIEMANN)
+            mapper.SetRiemannStep(0.1)
+            renderer = self.oblique_renderer(volume, pixels)
+            camera = renderer.GetActiveCamera()
+            cpu, _, _ = adaptivevolume.integrate_image(typed, prop, camera, pixels, pixels,
+                                                       IntegrationMethod=0, RiemannStep=0.1)
+            gpu, _, _ = adaptivevolume.capture_float(renderer, mapper)
+            self.restore_renderer(renderer)
+            floor = float(np.abs(gpu.reshape(cpu.shape) - cpu).max())
+            print("%-8s GPU vs CPU, Riemann h = 0.1: max %.2e" % (np.dtype(dtype).name, floor))
+            self.assertLessEqual(floor, MIDPOINT_FLOOR, np.dtype(dtype).name)
 
     def test_11_selected_array(self):
         """The mapper integrates the array its superclass selects (SelectScalarArray and
@@ -325,11 +379,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.window.AddRenderer(renderer)
         self.window.SetSize(pixels, pixels)
 
-        def restore():
-            self.window.RemoveRenderer(renderer)
-            self.window.AddRenderer(self.renderer)
-            self.window.SetSize(200, 200)
-        self.addCleanup(restore)
+        self.addCleanup(self.restore_renderer, renderer)
         renderer.ResetCamera()
         renderer.GetActiveCamera().Azimuth(30.0)
         renderer.ResetCameraClippingRange()
@@ -461,12 +511,17 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
             adaptivevolume.integrate_image(image, prop, parallel, 4, 4)
         self.assertIn("view up", str(raised.exception))
         # Ctrl-C half a second into a call of a minute or more: interrupted within seconds.
+        # Python's own handler, which a shell's background job (SIGINT ignored) lacks.
+        inherited = signal.signal(signal.SIGINT, signal.default_int_handler)
         timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
         timer.start()
         start = time.time()
-        with self.assertRaises(KeyboardInterrupt):
-            adaptivevolume.integrate_image(image, prop, camera, 256, 256, IntegrationMethod=0,
-                                           RiemannStep=0.001)
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                adaptivevolume.integrate_image(image, prop, camera, 256, 256,
+                                               IntegrationMethod=0, RiemannStep=0.001)
+        finally:
+            signal.signal(signal.SIGINT, inherited)
         self.assertLess(time.time() - start, 5.0)
         rgba, evaluations, _ = adaptivevolume.integrate_image(image, prop, camera, 8, 8,
                                                               threads=1)
