@@ -125,50 +125,28 @@ vtkDataArray* vtkAdaptiveVolumeMapper::SelectedScalars(vtkImageData* image, bool
 }
 
 //------------------------------------------------------------------------------
-std::string vtkAdaptiveVolumeMapper::FindFallbackReason(vtkRenderer*, vtkVolume* vol)
+avr::ShaderSceneTraits vtkAdaptiveVolumeMapper::SceneTraits(vtkVolume* vol)
 {
+  avr::ShaderSceneTraits traits;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  traits.ImageData = input != nullptr;
   if (!input)
   {
-    return "input that is not image data";
+    return traits;
   }
   vtkVolumeProperty* property = vol->GetProperty();
   bool cells = false;
   vtkDataArray* scalars = this->SelectedScalars(input, &cells);
-  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    return "a blend mode other than composite";
-  }
-  if (!scalars || cells || scalars->GetNumberOfComponents() != 1)
-  {
-    return "input that is not one component of point scalars";
-  }
-  if (property->GetShade(0))
-  {
-    return "shading";
-  }
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
-  {
-    return "a 2D transfer function";
-  }
-  if (property->HasGradientOpacity(0))
-  {
-    return "gradient opacity";
-  }
-  if (this->GetCropping())
-  {
-    return "cropping";
-  }
-  if (this->GetMaskInput())
-  {
-    return "a mask";
-  }
+  traits.CompositeBlend = this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND;
+  traits.OneComponentPoints = scalars && !cells && scalars->GetNumberOfComponents() == 1;
+  traits.Shade = property->GetShade(0) != 0;
+  traits.TransferFunction2D = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  traits.GradientOpacity = property->HasGradientOpacity(0);
+  traits.Cropping = this->GetCropping() != 0;
+  traits.Mask = this->GetMaskInput() != nullptr;
   vtkMatrix3x3* direction = input->GetDirectionMatrix();
-  if (direction && !direction->IsIdentity())
-  {
-    return "oriented image data";
-  }
-  return std::string();
+  traits.Oriented = direction && !direction->IsIdentity();
+  return traits;
 }
 
 //------------------------------------------------------------------------------
@@ -287,8 +265,7 @@ void vtkAdaptiveVolumeMapper::RenderStock(vtkRenderer* ren, vtkVolume* vol, cons
 {
   if (reason != this->FallbackReason)
   {
-    vtkWarningMacro(<< "This integrator does not model " << reason
-                    << ": rendering with the stock ray caster at RiemannStep.");
+    vtkWarningMacro(<< avr::ShaderFallbackWarning(reason));
   }
   this->FallbackReason = reason;
   this->RemoveShader(vol);
@@ -389,7 +366,8 @@ vtkImageData* vtkAdaptiveVolumeMapper::SlabOf(vtkImageData* image)
 void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  const std::string reason = this->FindFallbackReason(ren, vol);
+  avr::ShaderSceneTraits traits = this->SceneTraits(vol);
+  std::string reason = avr::ShaderFallbackReason(traits);
   if (!reason.empty())
   {
     this->RenderStock(ren, vol, reason);
@@ -408,25 +386,22 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     vtkWarningMacro(<< clamped);
   }
   in.ToleranceWarning = clamped;
-  if (!this->UpdateSceneTextures(ren, vol))
+  // Where the model cannot read the input or property, it has said why; the stock ray caster
+  // draws what VTK makes of it, as the Python variant (which cannot stop VTK's own render) does.
+  traits.Unreadable = !this->UpdateSceneTextures(ren, vol);
+  traits.PieceCount = traits.Unreadable ? 0 : in.Tables.PieceCount;
+  reason = avr::ShaderFallbackReason(traits);
+  if (!reason.empty())
   {
-    // The model has said what it cannot read; the stock ray caster draws what VTK makes of it,
-    // as the Python variant (which cannot stop VTK's own render) does.
-    this->RenderStock(ren, vol, "an input or volume property it cannot read (see the error)");
+    this->RenderStock(ren, vol, reason);
     return;
   }
-  const std::string imprecise = avr::ShaderPrecisionWarning(in.Model.GetField());
+  const std::string imprecise = avr::ShaderPrecisionWarning(in.Model.GetField(), in.Model.GetScalarRange());
   if (!imprecise.empty() && imprecise != in.PrecisionWarning)
   {
     vtkWarningMacro(<< imprecise);
   }
   in.PrecisionWarning = imprecise;
-  if (in.Tables.PieceCount > avr::ShaderMaxPieces)
-  {
-    this->RenderStock(ren, vol,
-      "transfer functions of more than " + std::to_string(avr::ShaderMaxPieces) + " pieces");
-    return;
-  }
   this->FallbackReason.clear();
 
   // One table sample distance for every step (a voxel): tau undoes its correction.

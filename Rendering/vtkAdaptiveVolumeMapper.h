@@ -56,7 +56,10 @@
 #include <string> // For FallbackReason
 
 class vtkDataArray;
-class vtkShaderProgram;
+namespace avr
+{
+struct ShaderSceneTraits;
+}
 
 class ADAPTIVEVOLUMERENDERING_EXPORT vtkAdaptiveVolumeMapper
   : public vtkOpenGLGPUVolumeRayCastMapper
@@ -211,8 +214,8 @@ private:
   // The array of \p image this mapper draws, as the superclass selects it (ScalarMode,
   // ArrayName or ArrayId), and (if \p cells is given) whether it is cell data.
   vtkDataArray* SelectedScalars(vtkImageData* image, bool* cells = nullptr);
-  // What this integrator cannot render; empty if it can.
-  std::string FindFallbackReason(vtkRenderer* ren, vtkVolume* vol);
+  // What of the scene decides whether this integrator draws it (avr::ShaderFallbackReason).
+  avr::ShaderSceneTraits SceneTraits(vtkVolume* vol);
   // GPURender for the input the superclass holds (a single slice made a slab).
   void RenderInput(vtkRenderer* ren, vtkVolume* vol);
   // A single-slice image as two points one spacing apart (cached), or nullptr for others.

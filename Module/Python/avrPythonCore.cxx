@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #ifdef __linux__
@@ -500,11 +502,54 @@ PYBIND11_MODULE(_core, m)
       "data_to_world (its 4 x 4 matrix) and the texture units of the two samplers.");
 
   m.def("shader_precision_warning",
-    [](const ImageScene& scene) { return avr::ShaderPrecisionWarning(scene.Field); },
-    py::arg("scene"), "Empty where float positions resolve the volume, else a warning.");
+    [](const ImageScene& scene, const std::vector<double>& range) {
+      if (range.size() != 2)
+      {
+        throw std::invalid_argument("range needs 2 values");
+      }
+      return avr::ShaderPrecisionWarning(scene.Field, range.data());
+    },
+    py::arg("scene"), py::arg("range"),
+    "Empty where float positions and GL's texels resolve the volume (range: its scalars'), "
+    "else a warning.");
   m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
     "Empty where the GLSL integrates at this tolerance, else what it does instead.");
 
+  m.def("shader_fallback_reason",
+    [](const py::kwargs& given) {
+      using Traits = avr::ShaderSceneTraits;
+      const std::pair<const char*, bool Traits::*> flags[] = { { "image_data", &Traits::ImageData },
+        { "composite_blend", &Traits::CompositeBlend },
+        { "one_component_points", &Traits::OneComponentPoints }, { "shade", &Traits::Shade },
+        { "transfer_function_2d", &Traits::TransferFunction2D },
+        { "gradient_opacity", &Traits::GradientOpacity }, { "cropping", &Traits::Cropping },
+        { "mask", &Traits::Mask }, { "oriented", &Traits::Oriented },
+        { "single_slice", &Traits::SingleSliceUnsupported },
+        { "unreadable", &Traits::Unreadable } };
+      Traits traits;
+      for (const auto& item : given)
+      {
+        const std::string name = py::str(item.first);
+        if (name == "piece_count")
+        {
+          traits.PieceCount = item.second.cast<int>();
+          continue;
+        }
+        const auto* flag = std::find_if(std::begin(flags), std::end(flags),
+          [&name](const auto& f) { return name == f.first; });
+        if (flag == std::end(flags))
+        {
+          throw std::invalid_argument("unknown scene trait \"" + name + "\"");
+        }
+        traits.*(flag->second) = item.second.cast<bool>();
+      }
+      return avr::ShaderFallbackReason(traits);
+    },
+    "Empty where the GLSL integrator draws such a scene (avr::ShaderSceneTraits, by "
+    "snake_case keywords, the defaults for those not given), else what it does not model "
+    "(avr::ShaderFallbackReason).");
+  m.def("shader_fallback_warning", &avr::ShaderFallbackWarning, py::arg("reason"),
+    "The warning a mapper gives when it falls back to the stock ray caster.");
   m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations,
     py::arg("vtk_declarations"),
     "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");

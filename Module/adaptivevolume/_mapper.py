@@ -189,37 +189,28 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                                                self.GetArrayName(), cells)
         return scalars, int(cells) != 0
 
-    def _fallback_reason(self, volume, image):
-        """What the integrator does not model, as the compiled mapper says it."""
-        prop = volume.GetProperty()
+    def _scene_traits(self, volume, image):
+        """What of the scene decides whether the GLSL draws it (the compiled mapper's
+        avr::ShaderSceneTraits), for _core.shader_fallback_reason."""
         if image is None or not image.IsA("vtkImageData"):
-            return "input that is not image data"
+            return {"image_data": False}
+        prop = volume.GetProperty()
         scalars, cells = self._selected_scalars(image)
-        if self.GetBlendMode() != self.COMPOSITE_BLEND:
-            return "a blend mode other than composite"
-        if scalars is None or cells or scalars.GetNumberOfComponents() != 1:
-            return "input that is not one component of point scalars"
-        if prop.GetShade(0):
-            return "shading"
-        if prop.GetTransferFunctionMode() == prop.TF_2D:
-            return "a 2D transfer function"
-        if prop.HasGradientOpacity(0):
-            return "gradient opacity"
-        if self.GetCropping():
-            return "cropping"
-        if self.GetMaskInput() is not None:
-            return "a mask"
         direction = image.GetDirectionMatrix()
-        if direction is not None and not direction.IsIdentity():
-            return "oriented image data"
-        if min(image.GetDimensions()) < 2:
-            return "a single-slice input in the Python variant"
-        return ""
+        return {"composite_blend": self.GetBlendMode() == self.COMPOSITE_BLEND,
+                "one_component_points": (scalars is not None and not cells and
+                                         scalars.GetNumberOfComponents() == 1),
+                "shade": bool(prop.GetShade(0)),
+                "transfer_function_2d": prop.GetTransferFunctionMode() == prop.TF_2D,
+                "gradient_opacity": bool(prop.HasGradientOpacity(0)),
+                "cropping": bool(self.GetCropping()),
+                "mask": self.GetMaskInput() is not None,
+                "oriented": direction is not None and not direction.IsIdentity(),
+                "single_slice": min(image.GetDimensions()) < 2}
 
     def _render_stock(self, volume, reason):
         if reason != self._fallback:
-            _message("Warning", self, "This integrator does not model %s: rendering with the "
-                     "stock ray caster at RiemannStep." % reason)
+            _message("Warning", self, _core.shader_fallback_warning(reason))
         self._fallback = reason
         self._remove_shader(volume)
         image = self.GetInput()
@@ -327,7 +318,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             _message("Error", self, "No input image data: call SetInputData() or "
                      "SetInputConnection().")
             return
-        reason = self._fallback_reason(volume, image)
+        traits = self._scene_traits(volume, image)
+        reason = _core.shader_fallback_reason(**traits)
         if reason:
             self._render_stock(volume, reason)
             return
@@ -341,21 +333,22 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             _message("Warning", self, clamped)
         self._tolerance_warning = clamped
         window = self._window(volume)
+        # Where the model cannot read the input or property, it says why; the stock ray caster
+        # draws what VTK makes of it.
         try:
             self._update_scene(volume, image, window)
+            traits["piece_count"] = self._scene.piece_count
         except ValueError as error:
             _message("Error", self, str(error))
-            self._render_stock(volume,
-                               "an input or volume property it cannot read (see the error)")
+            traits["unreadable"] = True
+        reason = _core.shader_fallback_reason(**traits)
+        if reason:
+            self._render_stock(volume, reason)
             return
-        imprecise = _core.shader_precision_warning(self._cache.scene)
+        imprecise = _core.shader_precision_warning(self._cache.scene, self._cache.range)
         if imprecise and imprecise != self._precision_warning:
             _message("Warning", self, imprecise)
         self._precision_warning = imprecise
-        if self._scene.piece_count > _core.MAX_PIECES:
-            self._render_stock(volume, "transfer functions of more than %d pieces"
-                               % _core.MAX_PIECES)
-            return
         self._fallback = ""
         # One table sample distance for every step (a voxel): tau undoes its correction.
         self.SetSampleDistance(self._scene.voxel_size)

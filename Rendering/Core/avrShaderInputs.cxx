@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace avr
 {
@@ -46,6 +48,39 @@ std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSourc
                                                                                : sources.Budget;
   return ShaderDefines(switches) + sources.Constants + "\n" + sources.Model + "\n" + integrator +
     "\n" + sources.RayCast + "\n";
+}
+
+//------------------------------------------------------------------------------
+std::string ShaderFallbackReason(const ShaderSceneTraits& s)
+{
+  // In the order a user meets them: what the input is, then the property, then the mapper.
+  const std::pair<bool, const char*> reasons[] = { { !s.ImageData, "input that is not image data" },
+    { !s.CompositeBlend, "a blend mode other than composite" },
+    { !s.OneComponentPoints, "input that is not one component of point scalars" },
+    { s.Shade, "shading" }, { s.TransferFunction2D, "a 2D transfer function" },
+    { s.GradientOpacity, "gradient opacity" }, { s.Cropping, "cropping" }, { s.Mask, "a mask" },
+    { s.Oriented, "oriented image data" },
+    { s.SingleSliceUnsupported, "a single-slice input in the Python variant" },
+    { s.Unreadable, "an input or volume property it cannot read (see the error)" } };
+  for (const auto& reason : reasons)
+  {
+    if (reason.first)
+    {
+      return reason.second;
+    }
+  }
+  if (s.PieceCount > ShaderMaxPieces)
+  {
+    return "transfer functions of more than " + std::to_string(ShaderMaxPieces) + " pieces";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string ShaderFallbackWarning(const std::string& reason)
+{
+  return "This integrator does not model " + reason +
+    ": rendering with the stock ray caster at RiemannStep.";
 }
 
 //------------------------------------------------------------------------------
@@ -141,19 +176,27 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
 }
 
 //------------------------------------------------------------------------------
-std::string ShaderPrecisionWarning(const Volume& field)
+std::string ShaderPrecisionWarning(const Volume& field, const double range[2])
 {
+  std::ostringstream text;
   const glm::dvec3 far = glm::max(glm::abs(field.GetBoundsMin()), glm::abs(field.GetBoundsMax()));
   const double voxels = std::max(far.x, std::max(far.y, far.z)) / field.GetVoxelSize();
-  if (!(voxels > ShaderMaxVoxelsFromOrigin))
+  if (voxels > ShaderMaxVoxelsFromOrigin)
   {
-    return std::string();
+    text << "The volume lies " << voxels << " voxels from the world origin, farther than float "
+         << "positions resolve (" << ShaderMaxVoxelsFromOrigin << "): the GPU image may be blank "
+         << "or wrong, as the stock mapper's. Translate the data nearer the origin "
+         << "(vtkAdaptiveVolumeIntegrator, in double, is right there).";
   }
-  std::ostringstream text;
-  text << "The volume lies " << voxels << " voxels from the world origin, farther than float "
-       << "positions resolve (" << ShaderMaxVoxelsFromOrigin << "): the GPU image may be blank "
-       << "or wrong, as the stock mapper's. Translate the data nearer the origin "
-       << "(vtkAdaptiveVolumeIntegrator, in double, is right there).";
+  const ScalarType type = field.GetScalarType();
+  const double unit = ShaderTexelUnit(type);
+  if ((type == ScalarType::Int8 || type == ScalarType::Int16) && range[0] < -unit)
+  {
+    text << (text.tellp() > 0 ? " " : "") << "The scalars reach " << range[0]
+         << ", which GL's signed texels hold as " << -unit
+         << ": the GPU image is off where the transfer functions change between them. Shift "
+            "the data, or cast it to a wider type (vtkAdaptiveVolumeIntegrator is right there).";
+  }
   return text.str();
 }
 

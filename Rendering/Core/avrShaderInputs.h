@@ -37,11 +37,39 @@ constexpr int ShaderMaxStepsPerRay = 1 << 24;
 /// of a voxel (2^24 / 64).
 constexpr double ShaderMaxVoxelsFromOrigin = 262144.0;
 
-/// Empty where float positions resolve \p field, else a warning that the image may be wrong.
-std::string ShaderPrecisionWarning(const Volume& field);
+/// Empty where float positions resolve \p field and GL's texels hold its values (\p range,
+/// its scalars' range), else a warning that the image may be wrong: normalised signed texels
+/// hold the type's most negative value (-128, -32768) as the next one (GL clamps k / 127 to
+/// -1), and the shader cannot tell them apart.
+std::string ShaderPrecisionWarning(const Volume& field, const double range[2]);
 
 /// Empty where the shader integrates at \p tolerance, else what it does instead.
 std::string ShaderToleranceWarning(double tolerance);
+
+/// What a mapper is asked to draw, as far as the GLSL integrator's reach goes: each mapper
+/// fills it from VTK's objects, and the rule and its words are the core's.
+struct ShaderSceneTraits
+{
+  bool ImageData = true;         // the input is vtkImageData
+  bool CompositeBlend = true;    // the blend mode
+  bool OneComponentPoints = true; // the selected array: one component of point scalars
+  bool Shade = false;
+  bool TransferFunction2D = false;
+  bool GradientOpacity = false;
+  bool Cropping = false;
+  bool Mask = false;
+  bool Oriented = false;          // a direction matrix other than identity
+  bool SingleSliceUnsupported = false; // an axis of one point, where the mapper has no slab
+  bool Unreadable = false;        // the model refused the input or property (and said why)
+  int PieceCount = 0;             // of the transfer functions (ShaderTables::PieceCount)
+};
+
+/// Empty where the GLSL integrator draws such a scene, else what it does not model: the stock
+/// ray caster draws it then.
+std::string ShaderFallbackReason(const ShaderSceneTraits& scene);
+
+/// The warning a mapper gives, once per reason, when it falls back.
+std::string ShaderFallbackWarning(const std::string& reason);
 
 /// What GL normalises a texel of 8- and 16-bit integers by, which VTK uploads as such (k / 255
 /// unsigned, k / 127 signed, k / 65535, k / 32767), or 0 for the types VTK uploads as float.

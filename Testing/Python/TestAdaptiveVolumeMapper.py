@@ -581,6 +581,26 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         renderer.ResetCamera()
         with open(log) as text:
             self.assertIn("farther than float positions resolve", text.read())
+        # Signed 8-bit scalars that reach -128, which GL's texels hold as -127: said too, and
+        # not for -127.
+        values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
+        unit = (values - values.min()) / (values.max() - values.min())
+        said = []
+        for low in (-128, -127):
+            signed = vtkImageData()
+            signed.CopyStructure(image)
+            signed.GetPointData().SetScalars(numpy_to_vtk(
+                np.round(low + (127 - low) * unit).astype(np.int8), deep=True,
+                array_type=VTK_SIGNED_CHAR))
+            mapper.SetInputData(signed)
+            open(log, "w").close()
+            vtkOutputWindow.SetInstance(output)
+            window.Render()
+            vtkOutputWindow.SetInstance(previous)
+            with open(log) as text:
+                said.append("signed texels" in text.read())
+        self.assertEqual(said, [True, False])
+        mapper.SetInputData(image)
         opacity.RemoveAllPoints()
         window.Render()
         self.assertIn("cannot read", mapper.GetFallbackReason())

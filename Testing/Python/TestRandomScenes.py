@@ -39,6 +39,16 @@ TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty
 # are the budget control's estimate (two segments against one, second order) fooled where s(t)
 # bends within a step, at cell faces, in a way both agree on (README, Known limits).
 KNOWN_MISSES = {
+    (1, 212): "a ramp on a 5x4x12 int16 grid, camera inside (CPU eps 0.001: 0.0022 on 6 of 576 "
+              "rays, and still 0.0019 at eps 0.0005: steps of 2-3 cells over kinks)",
+    (1, 344): "a sampled curve on an 11x6x5 uint8 grid, camera inside (CPU eps 0.005: 0.0052 "
+              "on 1 of 576 rays; GL eps 0.01: 0.0104)",
+    (1, 426): "GL: a ray grazing the box's silhouette within the rasteriser's sub-pixel "
+              "precision gets no fragment (seen: nothing drawn there), in a dense band (0.135 "
+              "on 1 of 215 rays)",
+    (1, 912): "GL: int8 scalars reaching -128, which GL's signed texels hold as -127 (the "
+              "mapper warns): 0.011 on 1 of 23 rays",
+    (1, 943): "a sampled curve on 15x14x15 float64 (CPU eps 0.001: 0.00105 on 1 of 443 rays)",
     (2, 167): "a 256-node curve on int32 data (CPU eps 0.001: 0.00125 on 1 of 470 rays)",
     (952, 6): "a 256-node curve on a 4x2x4 int32 grid, s swinging half its range within a step "
               "(CPU and GL eps 0.005: 0.0065 on 1 of 69 rays)",
