@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job of the README: render the default dataset with the GPU mapper, beside the CPU
 # reference.
 add_executable(AdaptiveVolumeDemo Cxx/AdaptiveVolumeDemo.cxx)

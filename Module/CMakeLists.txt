@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python package: the wrapped modules land in <python_destination>/adaptivevolume; the
 # package's Python files go beside them, in the build tree and when installed. (The pip
 # package, Module/Python, installs the same files beside its own extension instead.)

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs a Python script against the built package, on an X server of its own: sets up and builds
 # if needed (setup.sh), then Debian's interpreter with the build's package on its path.
 #   bash Module/run-python.sh SCRIPT [ARGS...]

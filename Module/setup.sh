@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what the build needs (Debian packages; nothing when all are there), then configures
 # (once) and builds (incrementally) into $AVR_BUILD_DIR (default: build/ in the checkout).
 # Sourced by Examples/run-demo.sh and Testing/run-tests.sh.
@@ -8,9 +10,9 @@ avr_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 avr_build=${AVR_BUILD_DIR:-$avr_root/build}
 
 # Debian 12: VTK 9.1 SDK and Python bindings, GLM, the build tools, and for the tests Xvfb with
-# Mesa's software OpenGL, and a real MRI head (mricron-data's ch2.nii.gz).
+# Mesa's software OpenGL, a real MRI head (mricron-data's ch2.nii.gz) and clang-format (14).
 avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-numpy python3-matplotlib
-  xvfb xauth libgl1-mesa-dri mricron-data libosmesa6 python3-venv)
+  xvfb xauth libgl1-mesa-dri mricron-data libosmesa6 python3-venv clang-format)
 avr_sudo=""
 [ "$(id -u)" = 0 ] || avr_sudo=sudo
 # Installs the Debian packages named that are not installed yet (ParaView/setup.sh calls it too).

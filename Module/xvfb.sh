@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Sourced by the scripts that render: starts an X server of their own (Xvfb, Mesa's llvmpipe)
 # on a free display, exports DISPLAY, and stops the server when the script exits. Debian's
 # VTK 9.1 has no OSMesa or EGL window, so rendering needs one.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin: the project's VTK module built again, against ParaView's own VTK (a
 # module built against another VTK cannot load into ParaView), static and position-independent,
 # and linked into the plugin with the representation that draws with it.

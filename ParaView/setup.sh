@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up and builds the ParaView plugin next to the VTK module, on one machine (sourced after
 # Module/setup.sh, which defines avr_root, avr_build and avr_install):
 #

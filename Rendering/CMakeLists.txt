@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free numerical core, built once and shared by the module and its unit test.
 add_subdirectory(Core)
 

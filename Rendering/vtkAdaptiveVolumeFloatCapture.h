@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAdaptiveVolumeFloatCapture
  * @brief   renders a renderer into 32-bit float colour and returns it as image data

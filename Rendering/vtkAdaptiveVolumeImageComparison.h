@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAdaptiveVolumeImageComparison
  * @brief   per-channel error of an RGBA image against a reference image

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkAdaptiveVolumeIntegrator.h"
 
 #include "avrImage.h"
@@ -35,7 +37,8 @@ static_assert(static_cast<int>(avr::Method::Riemann) == vtkAdaptiveVolumeIntegra
 static_assert(static_cast<int>(avr::ErrorControl::Budget) == vtkAdaptiveVolumeIntegrator::BUDGET &&
     static_cast<int>(avr::ErrorControl::Paper) == vtkAdaptiveVolumeIntegrator::PAPER,
   "error controls");
-static_assert(static_cast<int>(avr::RiemannPlacement::Midpoint) == vtkAdaptiveVolumeIntegrator::MIDPOINT &&
+static_assert(
+  static_cast<int>(avr::RiemannPlacement::Midpoint) == vtkAdaptiveVolumeIntegrator::MIDPOINT &&
     static_cast<int>(avr::RiemannPlacement::Stock) == vtkAdaptiveVolumeIntegrator::STOCK,
   "Riemann placements");
 vtkCxxSetObjectMacro(vtkAdaptiveVolumeIntegrator, VolumeProperty, vtkVolumeProperty);
@@ -198,8 +201,7 @@ int vtkAdaptiveVolumeIntegrator::IntegrateRay(
     return 0;
   }
   const avr::Settings settings = MakeSettings(this, field.GetVoxelSize());
-  const avr::RayResult r =
-    avr::IntegrateRay(this->Internals->Model.GetScene(), ray, settings);
+  const avr::RayResult r = avr::IntegrateRay(this->Internals->Model.GetScene(), ray, settings);
   for (int c = 0; c < 4; ++c)
   {
     rgba[c] = r.Rgba[c];
@@ -246,8 +248,8 @@ int vtkAdaptiveVolumeIntegrator::RequestData(
     for (int c = 0; c < 4; ++c)
     {
       // GLM is column-major; a singular projection has no inverse (CheckRays says so).
-      rays.NdcToWorld[c][r] = determinant != 0.0 ? toWorld->GetElement(r, c)
-                                                 : std::numeric_limits<double>::quiet_NaN();
+      rays.NdcToWorld[c][r] =
+        determinant != 0.0 ? toWorld->GetElement(r, c) : std::numeric_limits<double>::quiet_NaN();
     }
   }
   const std::string raysError = avr::CheckRays(rays);
@@ -311,8 +313,8 @@ int vtkAdaptiveVolumeIntegrator::GetNumberOfSettings()
 //------------------------------------------------------------------------------
 int vtkAdaptiveVolumeIntegrator::GetNumberOfSharedSettings()
 {
-  return static_cast<int>(std::count_if(std::begin(avr::SettingTable),
-    std::end(avr::SettingTable), [](const avr::SettingInfo& s) { return !s.CpuOnly; }));
+  return static_cast<int>(std::count_if(std::begin(avr::SettingTable), std::end(avr::SettingTable),
+    [](const avr::SettingInfo& s) { return !s.CpuOnly; }));
 }
 
 //------------------------------------------------------------------------------

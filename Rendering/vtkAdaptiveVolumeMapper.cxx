@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkAdaptiveVolumeMapper.h"
 
 #include "avrConstants.h"
@@ -59,13 +61,13 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   avr::ShaderView View; // this frame's camera
 
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
-  std::string ShaderDefines;               // the switches of what is installed there
-  std::string CustomDeclarations;          // and the other custom uniforms declared there
-  std::vector<std::string> UniformNames;   // ours among its custom uniforms
-  std::string ToleranceWarning;            // the last one given (once per tolerance)
-  std::string PrecisionWarning;            // likewise, once per input
-  vtkSmartPointer<vtkImageData> Slab; // a single-slice input made two points thick
-  vtkImageData* SlabSource = nullptr;  // identity of the input it copies (not owned)
+  std::string ShaderDefines;              // the switches of what is installed there
+  std::string CustomDeclarations;         // and the other custom uniforms declared there
+  std::vector<std::string> UniformNames;  // ours among its custom uniforms
+  std::string ToleranceWarning;           // the last one given (once per tolerance)
+  std::string PrecisionWarning;           // likewise, once per input
+  vtkSmartPointer<vtkImageData> Slab;     // a single-slice input made two points thick
+  vtkImageData* SlabSource = nullptr;     // identity of the input it copies (not owned)
   vtkTimeStamp SlabTime;
   vtkImageData* Integrated = nullptr; // what this frame integrates: the input or its slab
 };
@@ -115,8 +117,8 @@ const char* vtkAdaptiveVolumeMapper::GetErrorControlAsString()
 vtkDataArray* vtkAdaptiveVolumeMapper::SelectedScalars(vtkImageData* image, bool* cells)
 {
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    image, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (cells)
   {
     *cells = cellFlag != 0;
@@ -155,8 +157,8 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   vtkInternals& in = *this->Internals;
   vtkVolumeProperty* property = vol->GetProperty();
   const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  if (!in.Model.UpdateField(in.Integrated, this->SelectedScalars(in.Integrated), nearest,
-        this->WholeBounds, this) ||
+  if (!in.Model.UpdateField(
+        in.Integrated, this->SelectedScalars(in.Integrated), nearest, this->WholeBounds, this) ||
     !in.Model.UpdateTransfer(property, this))
   {
     return false;
@@ -180,8 +182,8 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   if (!in.Blocks->Create3DFromRaw(
         blocks.x, blocks.y, blocks.z, 4, VTK_FLOAT, in.Tables.Blocks.data()))
   {
-    vtkErrorMacro(<< "Could not create the " << blocks.x << " x " << blocks.y << " x "
-                  << blocks.z << " min-max block texture.");
+    vtkErrorMacro(<< "Could not create the " << blocks.x << " x " << blocks.y << " x " << blocks.z
+                  << " min-max block texture.");
     return false;
   }
   const int rows = 1 << in.Tables.PieceSearchSteps;
@@ -261,7 +263,8 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-void vtkAdaptiveVolumeMapper::RenderStock(vtkRenderer* ren, vtkVolume* vol, const std::string& reason)
+void vtkAdaptiveVolumeMapper::RenderStock(
+  vtkRenderer* ren, vtkVolume* vol, const std::string& reason)
 {
   if (reason != this->FallbackReason)
   {
@@ -396,7 +399,8 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     this->RenderStock(ren, vol, reason);
     return;
   }
-  const std::string imprecise = avr::ShaderPrecisionWarning(in.Model.GetField(), in.Model.GetScalarRange());
+  const std::string imprecise =
+    avr::ShaderPrecisionWarning(in.Model.GetField(), in.Model.GetScalarRange());
   if (!imprecise.empty() && imprecise != in.PrecisionWarning)
   {
     vtkWarningMacro(<< imprecise);
@@ -415,9 +419,9 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
       dataToWorld[c][r] = vol->GetMatrix()->GetElement(r, c); // GLM is column-major
     }
   }
-  in.View = avr::ViewInData(glm::make_vec3(camera->GetPosition()),
-    glm::make_vec3(camera->GetFocalPoint()), camera->GetClippingRange()[0],
-    camera->GetClippingRange()[1], dataToWorld);
+  in.View =
+    avr::ViewInData(glm::make_vec3(camera->GetPosition()), glm::make_vec3(camera->GetFocalPoint()),
+      camera->GetClippingRange()[0], camera->GetClippingRange()[1], dataToWorld);
   in.Blocks->Activate();
   in.Transfer->Activate();
   this->SetUniforms(vol);
@@ -462,7 +466,8 @@ void vtkAdaptiveVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   // Only textures that were made: releasing one makes the window current, which a window
   // being destroyed (ParaView's views at exit) may no longer be.
-  for (vtkTextureObject* texture : { this->Internals->Blocks.Get(), this->Internals->Transfer.Get() })
+  for (vtkTextureObject* texture :
+    { this->Internals->Blocks.Get(), this->Internals->Transfer.Get() })
   {
     if (texture->GetHandle() != 0)
     {

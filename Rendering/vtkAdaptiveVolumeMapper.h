@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAdaptiveVolumeMapper
  * @brief   GPU ray caster that integrates each ray to a tolerance by adaptive Simpson rules

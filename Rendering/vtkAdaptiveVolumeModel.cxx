@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkAdaptiveVolumeModel.h"
 
 #include "vtkAdaptiveVolumeSettings.h"
@@ -51,8 +53,8 @@ bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::N
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scalars,
-  bool nearest, const double wholeBounds[6], vtkObject* reporter)
+bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scalars, bool nearest,
+  const double wholeBounds[6], vtkObject* reporter)
 {
   std::array<double, 6> whole{};
   std::copy(wholeBounds, wholeBounds + 6, whole.begin());
@@ -183,16 +185,16 @@ bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* rep
     clampColor = rgb->GetClamping() != 0;
     if (rgb->GetColorSpace() != VTK_CTF_RGB)
     {
-      vtkWarningWithObjectMacro(reporter,
-        << "The colour transfer function interpolates in a space other than RGB; "
-           "this model interpolates RGB linearly between its nodes.");
+      vtkWarningWithObjectMacro(
+        reporter, << "The colour transfer function interpolates in a space other than RGB; "
+                     "this model interpolates RGB linearly between its nodes.");
     }
   }
   if (bends)
   {
-    vtkWarningWithObjectMacro(reporter,
-      << "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
-         "sharpness are joined linearly by this model.");
+    vtkWarningWithObjectMacro(
+      reporter, << "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
+                   "sharpness are joined linearly by this model.");
   }
   std::string error;
   if (!this->Transfer.Set(std::move(opacity), p->GetScalarOpacity(0)->GetClamping() != 0,

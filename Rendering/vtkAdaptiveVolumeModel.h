@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAdaptiveVolumeModel
  * @brief   the numerical core's model of a VTK volume scene, rebuilt when its inputs change
@@ -25,9 +27,9 @@ class vtkAdaptiveVolumeModel
 {
 public:
   /// Rebuilds the field if \p input, \p scalars (its point array to integrate, as the
-  /// caller's mapper selects it; nullptr if none) or \p nearest changed. \p wholeBounds (xmin, xmax, ...,
-  /// world coordinates) is the box of the dataset \p input is a brick of, empty (a min above
-  /// its max) when it is the whole (avr::Volume::SetWholeBounds). False, with an error
+  /// caller's mapper selects it; nullptr if none) or \p nearest changed. \p wholeBounds (xmin,
+  /// xmax, ..., world coordinates) is the box of the dataset \p input is a brick of, empty (a min
+  /// above its max) when it is the whole (avr::Volume::SetWholeBounds). False, with an error
   /// reported through \p reporter, if the input cannot be integrated.
   bool UpdateField(vtkImageData* input, vtkDataArray* scalars, bool nearest,
     const double wholeBounds[6], vtkObject* reporter);
@@ -54,7 +56,7 @@ private:
   avr::SceneIndex Index; // of Field and Transfer, rebuilt with either
   double ScalarRange[2] = { 0.0, 0.0 };
   vtkImageData* FieldSource = nullptr; // identity of the cached input (not owned)
-  vtkDataArray* FieldArray = nullptr;   // and of its array (not owned)
+  vtkDataArray* FieldArray = nullptr;  // and of its array (not owned)
   vtkMTimeType FieldTime = 0;
   bool FieldNearest = false;
   std::array<double, 6> FieldWholeBounds{};

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The integration settings that vtkAdaptiveVolumeIntegrator and vtkAdaptiveVolumeMapper share,
 // read and written through their equally named accessors: one set of defaults (the core's),
 // one conversion to the core's world lengths, one way to print them. Not wrapped: a private
@@ -22,7 +24,7 @@ inline bool IsBox(const double b[6])
 }
 
 /// A setting's value as the VTK classes' accessors take it (an enumeration as its int).
-template <class V>
+template<class V>
 auto ToVtk(V v)
 {
   if constexpr (std::is_enum_v<V>)
@@ -38,7 +40,7 @@ auto ToVtk(V v)
 // Below, Cpu says whether the class has the CPU path's settings too (AVR_CPU_SETTINGS).
 
 /// The core's defaults (lengths in voxel units, which the core's defaults are).
-template <bool Cpu, class T>
+template<bool Cpu, class T>
 void SetDefaults(T* self)
 {
   const avr::Settings defaults;
@@ -52,7 +54,7 @@ void SetDefaults(T* self)
 }
 
 /// The settings in world lengths: voxel units times \p voxel, the smallest spacing.
-template <bool Cpu, class T>
+template<bool Cpu, class T>
 avr::Settings ReadSettings(T* self, double voxel)
 {
   avr::Settings s;
@@ -68,7 +70,7 @@ avr::Settings ReadSettings(T* self, double voxel)
 
 /// A setting's value as PrintSelf writes it: an enumeration by its name, a length with its
 /// unit.
-template <class V>
+template<class V>
 void PrintValue(std::ostream& os, V v, avr::SettingKind kind)
 {
   if constexpr (std::is_enum_v<V>)
@@ -81,13 +83,13 @@ void PrintValue(std::ostream& os, V v, avr::SettingKind kind)
   }
 }
 
-template <bool Cpu, class T>
+template<bool Cpu, class T>
 void PrintSettings(T* self, std::ostream& os, vtkIndent indent)
 {
   const avr::Settings s = ReadSettings<Cpu>(self, 1.0);
-#define AVR_PRINT(name, member, kind)                                                          \
-  os << indent << #name ": ";                                                                  \
-  PrintValue(os, s.member, avr::SettingKind::kind);                                            \
+#define AVR_PRINT(name, member, kind)                                                              \
+  os << indent << #name ": ";                                                                      \
+  PrintValue(os, s.member, avr::SettingKind::kind);                                                \
   os << "\n";
   AVR_SETTINGS(AVR_PRINT)
   if constexpr (Cpu)

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The long random-scene run: set up and build if needed, then a thousand random scenes through
 # the CPU and GL paths against the reference (on an X server of its own). Arguments go to
 # TestRandomScenes.py, after its count here:

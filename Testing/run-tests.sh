@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# The README's test command: set up and build if needed, then run the whole suite with CTest
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
+# The README's test command: set up and build if needed, check the C++ style (.clang-format),
+# then run the whole suite with CTest
 # (rendering tests get an X server of their own: Xvfb, Mesa llvmpipe, stopped at the end), the
 # core's unit tests under the sanitizers (Testing/Sanitizers), the Python package's tests on
 # VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh), then the ParaView plugin's
@@ -7,6 +10,8 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
 source "$avr_root/Module/xvfb.sh"
+# The C++ style (.clang-format, VTK's), on every C++ file of the checkout.
+(cd "$avr_root" && git ls-files '*.cxx' '*.h' | xargs clang-format --dry-run --Werror)
 (cd "$avr_build" && ctest --output-on-failure -j2 "$@")
 # The core's unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
 avr_sanitized="$avr_build/sanitizers"

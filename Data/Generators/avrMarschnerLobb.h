@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The Marschner-Lobb test signal, VTK-free so that the core's unit tests can sample it too.
 #ifndef avrMarschnerLobb_h
 #define avrMarschnerLobb_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The named transfer-function presets over the normalised scalar range [0, 1], VTK-free so that
 // vtkAdaptiveVolumePresets and the Python package (Module/Python) read the same table.
 #ifndef avrPresets_h
@@ -26,7 +28,8 @@ struct Preset
   std::vector<ColorNode> Color;
 };
 
-inline const std::vector<ColorNode> BlueToOrange = { { 0.0, 0.25, 0.45, 1.0 }, { 1.0, 1.0, 0.55, 0.15 } };
+inline const std::vector<ColorNode> BlueToOrange = { { 0.0, 0.25, 0.45, 1.0 },
+  { 1.0, 1.0, 0.55, 0.15 } };
 
 /// The presets, in the order the VTK class numbers them.
 inline const std::vector<Preset>& GetPresets()
@@ -46,7 +49,8 @@ inline const std::vector<Preset>& GetPresets()
       { { 0.0, 0.0 }, { 0.12, 0.0 }, { 0.25, 0.02 }, { 0.45, 0.03 }, { 0.6, 0.15 }, { 1.0, 0.3 } },
       { { 0.0, 0.0, 0.0, 0.0 }, { 0.25, 0.85, 0.55, 0.45 }, { 0.6, 1.0, 0.85, 0.75 },
         { 1.0, 1.0, 1.0, 1.0 } } },
-    { "MRIHeadBand", "T1 MRI of a head: a thin band of opacity, half-width 2% of the range, on "
+    { "MRIHeadBand",
+      "T1 MRI of a head: a thin band of opacity, half-width 2% of the range, on "
       "skin and fat",
       { { 0.0, 0.0 }, { 0.18, 0.0 }, { 0.2, 0.6 }, { 0.22, 0.0 }, { 1.0, 0.0 } },
       { { 0.0, 0.0, 0.0, 0.0 }, { 0.25, 0.85, 0.55, 0.45 }, { 0.6, 1.0, 0.85, 0.75 },

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkAdaptiveVolumePresets.h"
 
 #include "avrPresets.h"
@@ -15,8 +17,8 @@ vtkStandardNewMacro(vtkAdaptiveVolumePresets);
 
 namespace
 {
-using avr::GetPresets;
 using avr::ColorNode;
+using avr::GetPresets;
 using avr::OpacityNode;
 using avr::Preset;
 } // namespace
@@ -50,8 +52,9 @@ bool vtkAdaptiveVolumePresets::Apply(
   }
   if (!(rangeMax > rangeMin))
   {
-    vtkErrorWithObjectMacro(property, << "vtkAdaptiveVolumePresets::Apply needs rangeMax > rangeMin (got ["
-                                      << rangeMin << ", " << rangeMax << "]).");
+    vtkErrorWithObjectMacro(
+      property, << "vtkAdaptiveVolumePresets::Apply needs rangeMax > rangeMin (got [" << rangeMin
+                << ", " << rangeMax << "]).");
     return false;
   }
   for (const Preset& p : GetPresets())

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The README's main job: renders the embedded default dataset (Marschner-Lobb 64^3) with the
 // GPU mapper (vtkAdaptiveVolumeMapper, read back as float), coupled epsilon = 0.005 against
 // Riemann h = 0.5, beside the CPU reference of the same view, for a smooth and a spike transfer
@@ -60,7 +62,8 @@ Run Render(vtkAdaptiveVolumeIntegrator* integrator, const std::string& label)
 }
 
 // The GPU mapper's image (float, with its evaluation counts) and the median time of a frame.
-Run Render(vtkRenderWindow* window, vtkAdaptiveVolumeFloatCapture* capture, const std::string& label)
+Run Render(
+  vtkRenderWindow* window, vtkAdaptiveVolumeFloatCapture* capture, const std::string& label)
 {
   window->Render();
   std::vector<double> seconds;
@@ -257,11 +260,10 @@ int main(int argc, char* argv[])
       {
         maxError = std::max(maxError, comparison->GetMaxError(c));
       }
-      std::printf("| %s | %s | %s | %.2f | %.1f | %.2f, %.2f, %.2f, %.2f | %.2e |\n",
-        presets[row], paths[k], runs[k]->Label.c_str(), runs[k]->Seconds,
-        comparison->GetMeanEvaluations(), 100.0 * comparison->GetFractionAbove(0),
-        100.0 * comparison->GetFractionAbove(1), 100.0 * comparison->GetFractionAbove(2),
-        100.0 * comparison->GetFractionAbove(3), maxError);
+      std::printf("| %s | %s | %s | %.2f | %.1f | %.2f, %.2f, %.2f, %.2f | %.2e |\n", presets[row],
+        paths[k], runs[k]->Label.c_str(), runs[k]->Seconds, comparison->GetMeanEvaluations(),
+        100.0 * comparison->GetFractionAbove(0), 100.0 * comparison->GetFractionAbove(1),
+        100.0 * comparison->GetFractionAbove(2), 100.0 * comparison->GetFractionAbove(3), maxError);
     }
     ToRGB(reference.Image, size, size, tiles[0]);
     ToRGB(riemann.Image, size, size, tiles[1]);

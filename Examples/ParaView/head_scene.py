@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The MRI head for the ParaView example, on Debian's VTK (ParaView 5.11 reads no .nii.gz):
 writes DIR/head.vti and DIR/head-transfer.json, the project's "MRIHead" preset over the data's
 range. Run as: bash Module/run-python.sh Examples/ParaView/head_scene.py DIR"""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The MRI head in ParaView, shown as "Adaptive Volume" at a tolerance of 0.005 beside the
 stock "Volume" representation, written as one labelled side-by-side PNG. Run by run-head.sh:
 

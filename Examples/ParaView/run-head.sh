@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView example: the MRI head as "Adaptive Volume" beside ParaView's stock "Volume",
 # rendered by pvbatch on RANKS ranks (default 1; 2 or more through MPI, each rank drawing its
 # brick), into OUTPUT (default demo-output/paraview-head.png). Sets up and builds what it needs.

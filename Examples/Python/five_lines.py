@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 import vtk, adaptivevolume  # run with VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow on PyPI's vtk
 mapper = adaptivevolume.vtkAdaptiveVolumeMapper(); mapper.SetInputData(adaptivevolume.marschner_lobb(64))
 volume = vtk.vtkVolume(); volume.SetMapper(mapper); adaptivevolume.attach(volume); volume.GetProperty().SetInterpolationTypeToLinear(); adaptivevolume.apply_preset("MarschnerLobbSmooth", volume.GetProperty())

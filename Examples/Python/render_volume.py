@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkAdaptiveVolumeMapper in a Python VTK pipeline: the MRI head to a PNG, offscreen. Runs on
 Debian's VTK with the compiled module (which needs an X server: the tests start Xvfb) and on
 VTK from PyPI with the pip package (OSMesa, no X server):

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The pip package (pyproject.toml at the top): the numerical core as the extension
 # adaptivevolume._core, the package's Python files, and the mapper's GLSL as package data,
 # from the same files the VTK module builds from. Needs no VTK SDK: PyPI's wheels have none.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // adaptivevolume._core: the VTK-free numerical core for Python, for the users of PyPI's VTK
 // (which ships no C++ SDK to build the VTK module against). Numpy arrays in and out; the
 // Python package (Module/adaptivevolume) reads VTK's objects into them.
@@ -74,8 +76,8 @@ avr::Volume MakeVolume(py::array scalars, const std::vector<double>& origin,
     static_cast<int>(scalars.shape(0)));
   avr::Volume volume;
   std::string error;
-  if (!volume.Set(dims, Vec3(origin, "origin"), Vec3(spacing, "spacing"), std::move(values),
-        nearest, &error))
+  if (!volume.Set(
+        dims, Vec3(origin, "origin"), Vec3(spacing, "spacing"), std::move(values), nearest, &error))
   {
     throw std::invalid_argument(error);
   }
@@ -87,8 +89,8 @@ std::vector<avr::TransferFunction::Node> Nodes(Doubles nodes, int columns, const
 {
   if (nodes.ndim() != 2 || nodes.shape(1) != columns)
   {
-    throw std::invalid_argument(std::string(what) + " must be an (n, " +
-      std::to_string(columns) + ") array");
+    throw std::invalid_argument(
+      std::string(what) + " must be an (n, " + std::to_string(columns) + ") array");
   }
   std::vector<avr::TransferFunction::Node> out;
   for (py::ssize_t i = 0; i < nodes.shape(0); ++i)
@@ -103,8 +105,8 @@ std::vector<avr::TransferFunction::Node> Nodes(Doubles nodes, int columns, const
   return out;
 }
 
-avr::TransferFunction MakeTransfer(Doubles opacity, bool clampOpacity, Doubles color,
-  bool clampColor, double unitDistance)
+avr::TransferFunction MakeTransfer(
+  Doubles opacity, bool clampOpacity, Doubles color, bool clampColor, double unitDistance)
 {
   avr::TransferFunction transfer;
   std::string error;
@@ -118,14 +120,14 @@ avr::TransferFunction MakeTransfer(Doubles opacity, bool clampOpacity, Doubles c
 
 // A setting's value from Python: a number for a real, an integer for an enumeration or a
 // count (a bool is neither here, though Python counts it as one), refused by name.
-template <class V>
+template<class V>
 V SettingValue(const std::string& name, const py::handle& value)
 {
   constexpr bool real = std::is_floating_point_v<V>;
   if (py::isinstance<py::bool_>(value) || !py::hasattr(value, real ? "__float__" : "__index__"))
   {
-    throw std::invalid_argument(name + " must be " + (real ? "a number" : "an integer") +
-      " (got " + std::string(py::repr(value)) + ")");
+    throw std::invalid_argument(name + " must be " + (real ? "a number" : "an integer") + " (got " +
+      std::string(py::repr(value)) + ")");
   }
   if constexpr (real)
   {
@@ -136,8 +138,7 @@ V SettingValue(const std::string& name, const py::handle& value)
     int overflow = 0;
     const long long v =
       PyLong_AsLongLongAndOverflow(py::int_(value.attr("__index__")()).ptr(), &overflow);
-    if (overflow != 0 || v < std::numeric_limits<int>::min() ||
-      v > std::numeric_limits<int>::max())
+    if (overflow != 0 || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
     {
       throw std::invalid_argument(
         name + " is out of range (got " + std::string(py::repr(value)) + ")");
@@ -146,7 +147,7 @@ V SettingValue(const std::string& name, const py::handle& value)
   }
 }
 
-template <class V>
+template<class V>
 py::object ToPython(V v)
 {
   if constexpr (std::is_enum_v<V>)
@@ -170,11 +171,11 @@ avr::Settings MakeSettings(const py::dict& d, double voxel)
   {
     const std::string name = py::str(item.first);
     bool known = false;
-#define AVR_READ(setting, member, kind)                                                        \
-  if (name == #setting)                                                                        \
-  {                                                                                            \
-    s.member = SettingValue<decltype(s.member)>(name, item.second);                            \
-    known = true;                                                                              \
+#define AVR_READ(setting, member, kind)                                                            \
+  if (name == #setting)                                                                            \
+  {                                                                                                \
+    s.member = SettingValue<decltype(s.member)>(name, item.second);                                \
+    known = true;                                                                                  \
   }
     AVR_SETTINGS(AVR_READ)
     AVR_CPU_SETTINGS(AVR_READ)
@@ -325,7 +326,9 @@ PYBIND11_MODULE(_core, m)
 
   m.def("defaults", &Defaults,
     "The integrators' defaults (lengths in voxel units), as the VTK classes have them.");
-  m.def("settings", [] {
+  m.def(
+    "settings",
+    [] {
       py::list out;
       for (const avr::SettingInfo& info : avr::SettingTable)
       {
@@ -342,11 +345,12 @@ PYBIND11_MODULE(_core, m)
   m.attr("PAPER_CPU_STEPS") = steps(avr::PaperCpuTuning);
   m.attr("PAPER_GPU_STEPS") = steps(avr::PaperGpuTuning);
   m.def("method_name", [](int v) { return avr::ValueName(static_cast<avr::Method>(v)); });
-  m.def("error_control_name",
-    [](int v) { return avr::ValueName(static_cast<avr::ErrorControl>(v)); });
-  m.def("placement_name",
-    [](int v) { return avr::ValueName(static_cast<avr::RiemannPlacement>(v)); });
-  m.def("compare",
+  m.def(
+    "error_control_name", [](int v) { return avr::ValueName(static_cast<avr::ErrorControl>(v)); });
+  m.def(
+    "placement_name", [](int v) { return avr::ValueName(static_cast<avr::RiemannPlacement>(v)); });
+  m.def(
+    "compare",
     [](Doubles image, Doubles reference, double tolerance, const py::object& covered,
       const py::object& evaluations) {
       const py::ssize_t n = image.ndim() == 2 ? image.shape(0) : -1;
@@ -376,9 +380,8 @@ PYBIND11_MODULE(_core, m)
         [&mask, &covered](std::int64_t i, const double a[4], const double b[4]) {
           return covered.is_none() ? avr::EitherHasAlpha(a, b) : mask.data()[i] != 0.0;
         },
-        [&cost, &evaluations](std::int64_t i) {
-          return evaluations.is_none() ? 0.0 : cost.data()[i];
-        });
+        [&cost, &evaluations](
+          std::int64_t i) { return evaluations.is_none() ? 0.0 : cost.data()[i]; });
       auto four = [](const double* v) { return std::vector<double>(v, v + 4); };
       py::dict out;
       out["covered"] = e.Covered;
@@ -393,7 +396,8 @@ PYBIND11_MODULE(_core, m)
     py::arg("evaluations") = py::none(),
     "The error of an RGBA image (pixels, 4) against a reference, as "
     "vtkAdaptiveVolumeImageComparison measures it (avr::CompareImages).");
-  m.def("validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
+  m.def(
+    "validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
     "Empty when the settings are usable, else what is wrong with them.");
   // The enumerations' values, as the VTK classes' constants.
   m.attr("RIEMANN") = static_cast<int>(avr::Method::Riemann);
@@ -421,11 +425,11 @@ PYBIND11_MODULE(_core, m)
       py::arg("scalars"), py::arg("origin"), py::arg("spacing"), py::arg("nearest"),
       py::arg("opacity"), py::arg("clamp_opacity"), py::arg("color"), py::arg("clamp_color"),
       py::arg("unit_distance"))
-    .def_property_readonly("warning",
-      [](const ImageScene& s) { return s.Transfer.GetWarning(); },
+    .def_property_readonly(
+      "warning", [](const ImageScene& s) { return s.Transfer.GetWarning(); },
       "What the core changed of the transfer functions (nodes outside [0, 1]), else empty.")
-    .def("integrate", &IntegrateImage, py::arg("ndc_to_world"), py::arg("width"),
-      py::arg("height"), py::arg("settings"), py::arg("threads") = 0,
+    .def("integrate", &IntegrateImage, py::arg("ndc_to_world"), py::arg("width"), py::arg("height"),
+      py::arg("settings"), py::arg("threads") = 0,
       "Integrates one ray per pixel centre of a width x height image as a vtkRenderer places "
       "them; returns (rgba (h, w, 4) float32 premultiplied, evaluations (h, w), truncated "
       "rays). threads: how many to use (0: one per core the process may run "
@@ -433,15 +437,15 @@ PYBIND11_MODULE(_core, m)
 
   py::class_<ShaderScene>(m, "ShaderScene",
     "The block grid, transfer-function pieces and texel mapping the GLSL integrator reads.")
-    .def(py::init([](const ImageScene& image, const std::vector<double>& range,
-                    double unitDistance) {
-      if (range.size() != 2)
-      {
-        throw std::invalid_argument("range needs 2 values");
-      }
-      return ShaderScene{ avr::MakeShaderTables(
-        avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), unitDistance) };
-    }),
+    .def(
+      py::init([](const ImageScene& image, const std::vector<double>& range, double unitDistance) {
+        if (range.size() != 2)
+        {
+          throw std::invalid_argument("range needs 2 values");
+        }
+        return ShaderScene{ avr::MakeShaderTables(
+          avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), unitDistance) };
+      }),
       py::arg("scene"), py::arg("range"), py::arg("unit_distance"))
     .def_property_readonly("block_count",
       [](const ShaderScene& s) {
@@ -466,7 +470,8 @@ PYBIND11_MODULE(_core, m)
     .def_property_readonly(
       "piece_search_steps", [](const ShaderScene& s) { return s.Tables.PieceSearchSteps; })
     .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
-    .def("uniforms",
+    .def(
+      "uniforms",
       [](const ShaderScene& s, const py::dict& settings, const std::vector<double>& position,
         const std::vector<double>& focalPoint, const std::vector<double>& clippingRange,
         Doubles dataToWorld, int blockUnit, int transferUnit) {
@@ -486,22 +491,21 @@ PYBIND11_MODULE(_core, m)
         const avr::ShaderView view = avr::ViewInData(Vec3(position, "position"),
           Vec3(focalPoint, "focal_point"), clippingRange[0], clippingRange[1], matrix);
         py::list out;
-        for (const avr::ShaderUniform& u :
-          avr::ShaderUniforms(
-            MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view, blockUnit, transferUnit))
+        for (const avr::ShaderUniform& u : avr::ShaderUniforms(
+               MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view, blockUnit, transferUnit))
         {
           out.append(py::make_tuple(u.Name, u.Integer, u.Values));
         }
         return out;
       },
-      py::arg("settings"), py::arg("position"), py::arg("focal_point"),
-      py::arg("clipping_range"), py::arg("data_to_world"), py::arg("block_unit"),
-      py::arg("transfer_unit"),
+      py::arg("settings"), py::arg("position"), py::arg("focal_point"), py::arg("clipping_range"),
+      py::arg("data_to_world"), py::arg("block_unit"), py::arg("transfer_unit"),
       "(name, integer, values) of every uniform the GLSL declares, for settings in voxel units, "
       "a camera (position, focal point, clipping range) viewing a volume placed by "
       "data_to_world (its 4 x 4 matrix) and the texture units of the two samplers.");
 
-  m.def("shader_precision_warning",
+  m.def(
+    "shader_precision_warning",
     [](const ImageScene& scene, const std::vector<double>& range) {
       if (range.size() != 2)
       {
@@ -515,7 +519,8 @@ PYBIND11_MODULE(_core, m)
   m.def("shader_tolerance_warning", &avr::ShaderToleranceWarning, py::arg("tolerance"),
     "Empty where the GLSL integrates at this tolerance, else what it does instead.");
 
-  m.def("shader_fallback_reason",
+  m.def(
+    "shader_fallback_reason",
     [](const py::kwargs& given) {
       using Traits = avr::ShaderSceneTraits;
       const std::pair<const char*, bool Traits::*> flags[] = { { "image_data", &Traits::ImageData },
@@ -535,8 +540,8 @@ PYBIND11_MODULE(_core, m)
           traits.PieceCount = item.second.cast<int>();
           continue;
         }
-        const auto* flag = std::find_if(std::begin(flags), std::end(flags),
-          [&name](const auto& f) { return name == f.first; });
+        const auto* flag = std::find_if(
+          std::begin(flags), std::end(flags), [&name](const auto& f) { return name == f.first; });
         if (flag == std::end(flags))
         {
           throw std::invalid_argument("unknown scene trait \"" + name + "\"");
@@ -550,11 +555,11 @@ PYBIND11_MODULE(_core, m)
     "(avr::ShaderFallbackReason).");
   m.def("shader_fallback_warning", &avr::ShaderFallbackWarning, py::arg("reason"),
     "The warning a mapper gives when it falls back to the stock ray caster.");
-  m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations,
-    py::arg("vtk_declarations"),
+  m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations, py::arg("vtk_declarations"),
     "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");
 
-  m.def("shader_declarations",
+  m.def(
+    "shader_declarations",
     [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,
       int pieceSearchSteps, const py::dict& sources) {
       avr::ShaderSwitches s;
@@ -572,7 +577,8 @@ PYBIND11_MODULE(_core, m)
     },
     "The GLSL declarations for these switches from the shader files' texts.");
 
-  m.def("marschner_lobb",
+  m.def(
+    "marschner_lobb",
     [](int size, double frequency, double alpha) {
       if (size < 2)
       {
@@ -596,23 +602,26 @@ PYBIND11_MODULE(_core, m)
     py::arg("size"), py::arg("frequency") = 6.0, py::arg("alpha") = 0.25,
     "The Marschner-Lobb signal on size^3 points over [-1, 1]^3, as vtkMarschnerLobbSource.");
 
-  m.def("presets", [] {
-    py::list out;
-    for (const avr::Preset& p : avr::GetPresets())
-    {
-      py::list opacity, color;
-      for (const avr::OpacityNode& n : p.Opacity)
+  m.def(
+    "presets",
+    [] {
+      py::list out;
+      for (const avr::Preset& p : avr::GetPresets())
       {
-        opacity.append(py::make_tuple(n.X, n.Alpha));
+        py::list opacity, color;
+        for (const avr::OpacityNode& n : p.Opacity)
+        {
+          opacity.append(py::make_tuple(n.X, n.Alpha));
+        }
+        for (const avr::ColorNode& n : p.Color)
+        {
+          color.append(py::make_tuple(n.X, n.R, n.G, n.B));
+        }
+        out.append(py::dict(py::arg("name") = p.Name, py::arg("description") = p.Description,
+          py::arg("opacity") = opacity, py::arg("color") = color,
+          py::arg("unit_distance") = avr::PresetUnitDistance));
       }
-      for (const avr::ColorNode& n : p.Color)
-      {
-        color.append(py::make_tuple(n.X, n.R, n.G, n.B));
-      }
-      out.append(py::dict(py::arg("name") = p.Name, py::arg("description") = p.Description,
-        py::arg("opacity") = opacity, py::arg("color") = color,
-        py::arg("unit_distance") = avr::PresetUnitDistance));
-    }
-    return out;
-  }, "The named transfer-function presets over [0, 1], as vtkAdaptiveVolumePresets has them.");
+      return out;
+    },
+    "The named transfer-function presets over [0, 1], as vtkAdaptiveVolumePresets has them.");
 }

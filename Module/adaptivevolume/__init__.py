@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Accurate volume rendering by adaptive numerical integration, for VTK.
 
 One import for either VTK::

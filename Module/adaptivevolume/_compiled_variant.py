@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The package on a VTK that the compiled module was built against (e.g. Debian's VTK 9.1):
 the compiled classes, and the Python variant's functions on top of them."""
 import signal

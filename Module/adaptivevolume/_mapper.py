@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkAdaptiveVolumeMapper for VTK from PyPI: a Python class on top of
 vtkOpenGLGPUVolumeRayCastMapper with the compiled mapper's methods, defaults and GLSL.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The package on VTK from PyPI: the Python mapper, and the CPU path and test data from the
 numerical core (adaptivevolume._core), with the compiled variant's functions."""
 import numpy as np

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """VTK's objects read into the numpy arrays the numerical core takes (adaptivevolume._core),
 as the compiled module's vtkAdaptiveVolumeModel reads them: one component of point scalars,
 origin at the extent's first point, component 0's piecewise-linear transfer functions."""

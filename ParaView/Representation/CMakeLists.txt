@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(AdaptiveVolumeRepresentation
   CLASSES vtkAdaptiveVolumeRepresentation)
 paraview_add_server_manager_xmls(

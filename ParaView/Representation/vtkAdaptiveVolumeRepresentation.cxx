@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkAdaptiveVolumeRepresentation.h"
 
 #include "avrIntegrator.h"
@@ -51,14 +53,14 @@ vtkAdaptiveVolumeRepresentation::vtkAdaptiveVolumeRepresentation()
 vtkAdaptiveVolumeRepresentation::~vtkAdaptiveVolumeRepresentation() = default;
 
 // Each setting is the mapper's own: one accessor pair each, forwarded.
-#define avrForwardSetting(name, type)                                                          \
-  void vtkAdaptiveVolumeRepresentation::Set##name(type value)                                  \
-  {                                                                                            \
-    AdaptiveMapper(this->VolumeMapper)->Set##name(value);                                      \
-  }                                                                                            \
-  type vtkAdaptiveVolumeRepresentation::Get##name()                                            \
-  {                                                                                            \
-    return AdaptiveMapper(this->VolumeMapper)->Get##name();                                    \
+#define avrForwardSetting(name, type)                                                              \
+  void vtkAdaptiveVolumeRepresentation::Set##name(type value)                                      \
+  {                                                                                                \
+    AdaptiveMapper(this->VolumeMapper)->Set##name(value);                                          \
+  }                                                                                                \
+  type vtkAdaptiveVolumeRepresentation::Get##name()                                                \
+  {                                                                                                \
+    return AdaptiveMapper(this->VolumeMapper)->Get##name();                                        \
   }
 avrForwardSetting(IntegrationMethod, int);
 avrForwardSetting(ErrorControl, int);
@@ -69,15 +71,15 @@ avrForwardSetting(MaxStepsPerRay, int);
 #undef avrForwardSetting
 
 // The steps are kept as set, and reach the mapper through the tuning.
-#define avrStepSetting(name, index)                                                            \
-  void vtkAdaptiveVolumeRepresentation::Set##name(double value)                                \
-  {                                                                                            \
-    this->CustomSteps[index] = value;                                                          \
-    this->ApplySteps();                                                                        \
-  }                                                                                            \
-  double vtkAdaptiveVolumeRepresentation::Get##name()                                          \
-  {                                                                                            \
-    return AdaptiveMapper(this->VolumeMapper)->Get##name();                                    \
+#define avrStepSetting(name, index)                                                                \
+  void vtkAdaptiveVolumeRepresentation::Set##name(double value)                                    \
+  {                                                                                                \
+    this->CustomSteps[index] = value;                                                              \
+    this->ApplySteps();                                                                            \
+  }                                                                                                \
+  double vtkAdaptiveVolumeRepresentation::Get##name()                                              \
+  {                                                                                                \
+    return AdaptiveMapper(this->VolumeMapper)->Get##name();                                        \
   }
 avrStepSetting(InitialStep, 0);
 avrStepSetting(MinStep, 1);
@@ -100,8 +102,7 @@ void vtkAdaptiveVolumeRepresentation::SetStepTuning(int tuning)
 //------------------------------------------------------------------------------
 void vtkAdaptiveVolumeRepresentation::ApplySteps()
 {
-  const avr::StepTuning custom{ this->CustomSteps[0], this->CustomSteps[1],
-    this->CustomSteps[2] };
+  const avr::StepTuning custom{ this->CustomSteps[0], this->CustomSteps[1], this->CustomSteps[2] };
   const avr::StepTuning& steps = this->StepTuning == PAPER_CPU_STEPS ? avr::PaperCpuTuning
     : this->StepTuning == PAPER_GPU_STEPS                            ? avr::PaperGpuTuning
                                                                      : custom;

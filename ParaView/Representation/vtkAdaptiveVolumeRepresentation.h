@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkAdaptiveVolumeRepresentation
  * @brief   ParaView's image volume representation drawn with vtkAdaptiveVolumeMapper
@@ -93,7 +95,7 @@ protected:
 
   int ShaderProgramHandle = 0;
   int StepTuning = CUSTOM_STEPS;
-  bool WarnedFXAA = false; // the view's anti-aliasing, said once
+  bool WarnedFXAA = false;             // the view's anti-aliasing, said once
   double CustomSteps[3] = { 0, 0, 0 }; // InitialStep, MinStep, MaxStep as set
 
   // The steps of the tuning chosen, to the mapper.

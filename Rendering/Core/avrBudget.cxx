@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The budget error control: adaptive integration of the volume rendering integral that keeps
 // the error of every ray below its tolerance at the cost of what the scene holds.
 //
@@ -63,8 +65,8 @@ Segment segment(const TransferFunction& transfer, const TransferFunction::Point&
   {
     g.Absorbed = -std::expm1(-g.Depth);
     // The tau-weighted mean colour, moved towards the front by attenuation.
-    g.Emitted = glm::clamp(g.Absorbed * (g.Emission / g.Tau) +
-        gradientWeight(g.Depth, g.Absorbed) * (q.Color - p.Color),
+    g.Emitted = glm::clamp(
+      g.Absorbed * (g.Emission / g.Tau) + gradientWeight(g.Depth, g.Absorbed) * (q.Color - p.Color),
       glm::dvec3(0.0), glm::dvec3(g.Absorbed));
   }
   return g;
@@ -112,10 +114,10 @@ Step evaluateStep(const TransferFunction& transfer, const TransferFunction::Poin
     std::min(std::max(1.0 - (1.0 - step.Value.Absorbed) * (1.0 - gap), 0.0), 1.0);
   // Premultiplied: no channel above the absorption (a mean of tau that cancelled to nearly
   // nothing would otherwise divide the emission's round-off into a colour).
-  const glm::dvec3 emitted = tau > 0.0
-    ? glm::clamp(absorbed * (emission / tau) + gradientWeight(depth, absorbed) * (b.Color - a.Color),
-        glm::dvec3(0.0), glm::dvec3(absorbed))
-    : glm::dvec3(0.0);
+  const glm::dvec3 emitted = tau > 0.0 ? glm::clamp(absorbed * (emission / tau) +
+                                             gradientWeight(depth, absorbed) * (b.Color - a.Color),
+                                           glm::dvec3(0.0), glm::dvec3(absorbed))
+                                       : glm::dvec3(0.0);
   step.DepthError = -gap / AVR_SEGMENT_RICHARDSON;
   step.EmittedError = (step.Value.Emitted - emitted) / AVR_SEGMENT_RICHARDSON;
   return step;
@@ -297,10 +299,10 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
     std::max(std::abs(m.Scalar - a.Scalar), std::abs(b.Scalar - m.Scalar)));
   const bool undefined = a.Piece < 0 || m.Piece < 0 || b.Piece < 0;
   // The samples with the least and the largest scalar.
-  const TransferFunction::Point& low = a.Scalar < m.Scalar
-    ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
-  const TransferFunction::Point& high = a.Scalar > m.Scalar
-    ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
+  const TransferFunction::Point& low =
+    a.Scalar < m.Scalar ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
+  const TransferFunction::Point& high =
+    a.Scalar > m.Scalar ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
   // The block range is read only where a block of the step holds a sharp knot.
   StepBlocks blocks{ BlockRange{ -Infinity, Infinity, Infinity }, false };
   if (scene.Index->HasSharpKnots())
@@ -315,7 +317,8 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
   }
   const double d = 0.5 * h;
   return d *
-    std::max(hiddenTau(scene, blocks, d, variation, a, m), hiddenTau(scene, blocks, d, variation, m, b));
+    std::max(
+      hiddenTau(scene, blocks, d, variation, a, m), hiddenTau(scene, blocks, d, variation, m, b));
 }
 
 // Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
@@ -422,12 +425,12 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
   const double L = ray.Length();
   const double stopT = settings.Tolerance * AVR_TERMINATION_FRACTION;
   const double roundOff = StepRoundOff * L;
-  const double budget =
-    AVR_BUDGET_SAFETY * settings.Tolerance * (1.0 - AVR_TERMINATION_FRACTION);
+  const double budget = AVR_BUDGET_SAFETY * settings.Tolerance * (1.0 - AVR_TERMINATION_FRACTION);
   // A step at the floor passes; the margin is the one the ray's end snaps with. The floor
   // follows the tolerance as the rule's error does, the square of the step.
   const double floor = settings.MinStep / AVR_BELOW_MIN_STEP *
-      std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE)) + roundOff;
+      std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE)) +
+    roundOff;
   auto sample = [&](double x) {
     ++result.Evaluations;
     return transfer.At(scene.Field->Sample(ray.IndexAt(x)));
@@ -437,8 +440,8 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
   // reconstruction's features are a cell wide, and what falls between samples farther apart
   // no estimate sees.
   const glm::dvec3 cells = glm::abs(ray.IndexDirection);
-  const double maxStep = std::min(settings.MaxStep,
-    2.0 * AVR_SAMPLE_CELLS / std::max(cells.x, std::max(cells.y, cells.z)));
+  const double maxStep = std::min(
+    settings.MaxStep, 2.0 * AVR_SAMPLE_CELLS / std::max(cells.x, std::max(cells.y, cells.z)));
   double t = ray.T0, T = 1.0;
   glm::dvec3 color(0.0);
   double h = std::min(std::min(settings.InitialStep, maxStep), L);

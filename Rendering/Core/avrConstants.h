@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Constants of the integration model, shared by the C++ core and the GLSL integrator.
 // Only #define lines and // comments: C++ includes this file and the shader build pastes it
 // into the fragment shader, so both read the same numbers.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "avrImage.h"
 
 #include <cmath>
@@ -27,8 +29,8 @@ std::string CheckRays(const ImageRays& rays)
 }
 
 //------------------------------------------------------------------------------
-RowCost IntegrateRow(const Scene& scene, const Settings& settings, const ImageRays& rays,
-  int row, float* rgba, int* evaluations)
+RowCost IntegrateRow(const Scene& scene, const Settings& settings, const ImageRays& rays, int row,
+  float* rgba, int* evaluations)
 {
   auto unproject = [&rays](double x, double y, double z) {
     const glm::dvec4 p = rays.NdcToWorld * glm::dvec4(x, y, z, 1.0);

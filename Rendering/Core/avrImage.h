@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // An image of rays as a vtkRenderer of the same size places them: one per pixel centre, from
 // the near plane to the far plane of the camera's projection. Shared by
 // vtkAdaptiveVolumeIntegrator and the Python package's CPU path.
@@ -36,8 +38,8 @@ std::string CheckRays(const ImageRays& rays);
 /// Integrates the rays of image row \p row into \p rgba (premultiplied, 4 floats per pixel)
 /// and \p evaluations (one per pixel), both for the whole image; rays that miss the volume
 /// get zeros.
-RowCost IntegrateRow(const Scene& scene, const Settings& settings, const ImageRays& rays,
-  int row, float* rgba, int* evaluations);
+RowCost IntegrateRow(const Scene& scene, const Settings& settings, const ImageRays& rays, int row,
+  float* rgba, int* evaluations);
 
 /// The error of an RGBA image against a reference over the covered pixels: per channel R, G,
 /// B, A the fraction above the tolerance (a NaN error counts as above), the largest and the
@@ -63,8 +65,9 @@ inline bool EitherHasAlpha(const double image[4], const double reference[4])
 
 /// Over \p pixels pixels: \p read(i, p, q) gives pixel i's RGBA of the image (p) and the
 /// reference (q), \p covered(i, p, q) whether it counts, \p cost(i) the image's evaluations.
-template <class Read, class Covered, class Cost>
-ImageError CompareImages(std::int64_t pixels, double tolerance, Read read, Covered covered, Cost cost)
+template<class Read, class Covered, class Cost>
+ImageError CompareImages(
+  std::int64_t pixels, double tolerance, Read read, Covered covered, Cost cost)
 {
   ImageError result;
   std::int64_t above[4] = { 0, 0, 0, 0 }, within = 0;

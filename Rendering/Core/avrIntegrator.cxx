@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Riemann integration, and the paper error control's adaptive Simpson scheme, of the volume
 // rendering integral; the budget control is avrBudget.cxx.
 //
@@ -72,7 +74,8 @@ glm::dvec3 richardson(const glm::dvec3& d, const glm::dvec3& s)
   return d + glm::abs(d - s) / AVR_RICHARDSON;
 }
 
-void evaluateNodes(const Scene& scene, const Ray& ray, double a, double h, StepNodes& n, int& evaluations)
+void evaluateNodes(
+  const Scene& scene, const Ray& ray, double a, double h, StepNodes& n, int& evaluations)
 {
   for (int i = 0; i < 5; ++i)
   {
@@ -230,7 +233,7 @@ const char* ValueName(RiemannPlacement placement)
 //------------------------------------------------------------------------------
 namespace
 {
-template <SettingKind Kind, class V>
+template<SettingKind Kind, class V>
 void ToWorld(V& value, double voxel)
 {
   if constexpr (Kind == SettingKind::Length)
@@ -333,8 +336,9 @@ RayResult IntegrateRiemann(const Scene& scene, const Ray& ray, const Settings& s
   // Stock: sample k >= 1 sits at t0 + k h and stands for a whole step h; VTK takes the first
   // even where it lies beyond the exit (the grid's clamped value there).
   const double L = ray.Length();
-  const long count = stock ? std::max(1L, static_cast<long>(std::floor(L / h * (1.0 + StepRoundOff))))
-                           : static_cast<long>(std::ceil(L / h * (1.0 - StepRoundOff)));
+  const long count = stock
+    ? std::max(1L, static_cast<long>(std::floor(L / h * (1.0 + StepRoundOff))))
+    : static_cast<long>(std::ceil(L / h * (1.0 - StepRoundOff)));
   for (long k = 0; k < count && T >= stopT; ++k)
   {
     if (result.Steps >= settings.MaxStepsPerRay)
@@ -385,7 +389,7 @@ RayResult IntegratePaper(const Scene& scene, const Ray& ray, const Settings& set
   double hInner = std::min(settings.InitialStep, L);
   double hOuter = hInner;
   glm::dvec3 brightest(0.0); // the largest colour of the outer steps' nodes
-  int innerSuccesses = 1; // as the slides: the first success already doubles
+  int innerSuccesses = 1;    // as the slides: the first success already doubles
   int outerSuccesses = 1;
   StepNodes n;
   while (ray.T1 - t > roundOff && T >= stopT)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The ray integrators of the emission-absorption integral
 //   I_rgb = int C(s(t)) tau(s(t)) T(t) dt,  T(t) = exp(-int_t0^t tau),  I_a = 1 - T(t1),
 // evaluated over a Scene along a Ray. Each returns its answer, its own error estimate and its
@@ -58,15 +60,15 @@ struct Settings
 /// and accessors (SettingTable). The VTK headers declare each accessor, as VTK's wrapping and
 /// documentation need; the Python tests hold both classes to this list. ReferenceTolerance is
 /// the CPU path's only.
-#define AVR_SETTINGS(X)                                                                        \
-  X(IntegrationMethod, IntegrationMethod, Enumeration)                                         \
-  X(ErrorControl, Control, Enumeration)                                                        \
-  X(RiemannPlacement, Placement, Enumeration)                                                  \
-  X(Tolerance, Tolerance, Real)                                                                \
-  X(InitialStep, InitialStep, Length)                                                          \
-  X(MinStep, MinStep, Length)                                                                  \
-  X(MaxStep, MaxStep, Length)                                                                  \
-  X(RiemannStep, RiemannStep, Length)                                                          \
+#define AVR_SETTINGS(X)                                                                            \
+  X(IntegrationMethod, IntegrationMethod, Enumeration)                                             \
+  X(ErrorControl, Control, Enumeration)                                                            \
+  X(RiemannPlacement, Placement, Enumeration)                                                      \
+  X(Tolerance, Tolerance, Real)                                                                    \
+  X(InitialStep, InitialStep, Length)                                                              \
+  X(MinStep, MinStep, Length)                                                                      \
+  X(MaxStep, MaxStep, Length)                                                                      \
+  X(RiemannStep, RiemannStep, Length)                                                              \
   X(MaxStepsPerRay, MaxStepsPerRay, Count)
 #define AVR_CPU_SETTINGS(X) X(ReferenceTolerance, ReferenceTolerance, Real)
 
@@ -95,9 +97,18 @@ inline constexpr SettingInfo SettingTable[] = { AVR_SETTINGS(AVR_SETTING_INFO)
 
 /// The last value of each enumeration (the first is 0), and the names the VTK classes print
 /// and return.
-constexpr int LastValue(Method) { return static_cast<int>(Method::Reference); }
-constexpr int LastValue(ErrorControl) { return static_cast<int>(ErrorControl::Paper); }
-constexpr int LastValue(RiemannPlacement) { return static_cast<int>(RiemannPlacement::Stock); }
+constexpr int LastValue(Method)
+{
+  return static_cast<int>(Method::Reference);
+}
+constexpr int LastValue(ErrorControl)
+{
+  return static_cast<int>(ErrorControl::Paper);
+}
+constexpr int LastValue(RiemannPlacement)
+{
+  return static_cast<int>(RiemannPlacement::Stock);
+}
 const char* ValueName(Method method);
 const char* ValueName(ErrorControl control);
 const char* ValueName(RiemannPlacement placement);
@@ -127,12 +138,12 @@ std::string Validate(const Settings& settings);
 
 struct RayResult
 {
-  glm::dvec4 Rgba{ 0.0 };      // premultiplied colour, alpha = 1 - T(t1)
-  double ErrorEstimate = 0.0;  // the integrator's own bound on the error of any channel
-  int Evaluations = 0;         // integrand evaluations (scalar sample + transfer functions)
-  int Steps = 0;               // steps tried, accepted or not
-  int Rejections = 0;          // steps refused by the error test or the guard
-  bool Truncated = false;      // stopped at MaxStepsPerRay
+  glm::dvec4 Rgba{ 0.0 };     // premultiplied colour, alpha = 1 - T(t1)
+  double ErrorEstimate = 0.0; // the integrator's own bound on the error of any channel
+  int Evaluations = 0;        // integrand evaluations (scalar sample + transfer functions)
+  int Steps = 0;              // steps tried, accepted or not
+  int Rejections = 0;         // steps refused by the error test or the guard
+  bool Truncated = false;     // stopped at MaxStepsPerRay
 };
 
 /// Relative length below which the end of an interval counts as reached (double round-off of

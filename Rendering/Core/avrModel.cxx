@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "avrModel.h"
 
 #include "avrConstants.h"
@@ -60,7 +62,7 @@ bool OutsideUnit(const std::vector<TransferFunction::Node>& nodes, int values)
 }
 
 // A scalar as the model reads it: non-finite values are NaN.
-template <class T>
+template<class T>
 double ValueOf(T v)
 {
   if constexpr (std::is_floating_point_v<T>)
@@ -88,8 +90,8 @@ bool ScalarTypeOf(bool floating, bool isSigned, size_t bytes, ScalarType* type)
   }
   const ScalarType signedTypes[4] = { ScalarType::Int8, ScalarType::Int16, ScalarType::Int32,
     ScalarType::Int64 };
-  const ScalarType unsignedTypes[4] = { ScalarType::UInt8, ScalarType::UInt16,
-    ScalarType::UInt32, ScalarType::UInt64 };
+  const ScalarType unsignedTypes[4] = { ScalarType::UInt8, ScalarType::UInt16, ScalarType::UInt32,
+    ScalarType::UInt64 };
   for (int k = 0; k < 4; ++k)
   {
     if (bytes == size_t(1) << k)
@@ -102,7 +104,7 @@ bool ScalarTypeOf(bool floating, bool isSigned, size_t bytes, ScalarType* type)
 }
 
 //------------------------------------------------------------------------------
-template <class F>
+template<class F>
 decltype(auto) Volume::WithScalars(F&& f) const
 {
   const void* d = this->Scalars.Data;
@@ -200,7 +202,7 @@ double Volume::Sample(const glm::dvec3& index) const
 }
 
 //------------------------------------------------------------------------------
-template <class T>
+template<class T>
 double Volume::SampleIn(const T* values, const glm::dvec3& index) const
 {
   glm::ivec3 i0, i1;
@@ -240,14 +242,15 @@ double Volume::SampleIn(const T* values, const glm::dvec3& index) const
 }
 
 //------------------------------------------------------------------------------
-template <class T>
+template<class T>
 void Volume::BuildBlocksIn(const T* values)
 {
   auto at = [this, values](const glm::ivec3& p) { return ValueOf(values[this->Offset(p)]); };
   const glm::ivec3 cells = glm::max(this->Dims - 1, glm::ivec3(1));
   this->BlockCount = (cells + AVR_BLOCK_CELLS - 1) / AVR_BLOCK_CELLS;
   this->Blocks.assign(
-    static_cast<size_t>(this->BlockCount.x) * this->BlockCount.y * this->BlockCount.z, BlockRange{});
+    static_cast<size_t>(this->BlockCount.x) * this->BlockCount.y * this->BlockCount.z,
+    BlockRange{});
   for (int bz = 0; bz < this->BlockCount.z; ++bz)
   {
     for (int by = 0; by < this->BlockCount.y; ++by)
@@ -290,7 +293,8 @@ void Volume::BuildBlocksIn(const T* values)
           }
         }
         BlockRange& r =
-          this->Blocks[(static_cast<size_t>(bz) * this->BlockCount.y + by) * this->BlockCount.x + bx];
+          this
+            ->Blocks[(static_cast<size_t>(bz) * this->BlockCount.y + by) * this->BlockCount.x + bx];
         r.MinScalar = vmin;
         r.MaxScalar = vmax;
         // Inside a cell each partial derivative of the trilinear interpolant is a blend of the
@@ -362,8 +366,8 @@ bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::ve
   std::vector<double> relevant;
   for (size_t i = 1; i < this->Pieces.size(); ++i)
   {
-    const double before = this->Pieces[i - 1].X, after =
-      i + 1 < this->Pieces.size() ? this->Pieces[i + 1].X : Infinity;
+    const double before = this->Pieces[i - 1].X,
+                 after = i + 1 < this->Pieces.size() ? this->Pieces[i + 1].X : Infinity;
     if (this->MaxOpacity(i > 1 ? before : -Infinity, after) > 0.0)
     {
       relevant.push_back(this->Pieces[i].X);
@@ -692,8 +696,7 @@ double TransferFunction::BreakpointBelow(double x) const
 }
 
 //------------------------------------------------------------------------------
-bool TransferFunction::HasUnseenBreakpoint(
-  double lo, double hi, double seenLo, double seenHi) const
+bool TransferFunction::HasUnseenBreakpoint(double lo, double hi, double seenLo, double seenHi) const
 {
   return this->HasBreakpointIn(lo, std::min(seenLo, hi)) ||
     this->HasBreakpointIn(std::max(seenHi, lo), hi);
@@ -790,7 +793,8 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
   auto sharpColor = [steepest, voxel](const TransferFunction::Piece& p) {
     const glm::dvec3 slope = glm::abs(p.ColorSlope);
     return std::max(slope.x, std::max(slope.y, slope.z)) * steepest * voxel *
-      -std::expm1(-p.MaxTau * voxel) > AVR_SHARP_COLOR_CHANGE;
+      -std::expm1(-p.MaxTau * voxel) >
+      AVR_SHARP_COLOR_CHANGE;
   };
   this->SharpThrough.assign(1, 0);
   this->OnsetThrough.assign(1, 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The emission-absorption model both integrators evaluate: a scalar grid, its transfer
 // functions, and a ray through them. Plain C++17 and GLM, no VTK types, so that it can be
 // tested alone and read beside the GLSL.
@@ -105,16 +107,17 @@ public:
   const glm::ivec3& GetBlockCount() const { return this->BlockCount; }
   const BlockRange& GetBlock(const glm::ivec3& b) const
   {
-    return this->Blocks[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
+    return this
+      ->Blocks[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
   }
 
 private:
   // Calls f with the scalars as a pointer to their own type.
-  template <class F>
+  template<class F>
   decltype(auto) WithScalars(F&& f) const;
-  template <class T>
+  template<class T>
   double SampleIn(const T* scalars, const glm::dvec3& index) const;
-  template <class T>
+  template<class T>
   void BuildBlocksIn(const T* scalars);
 
   size_t Offset(const glm::ivec3& ijk) const
@@ -152,8 +155,8 @@ public:
   /// to [0, 1], as a framebuffer clamps what it is given: the opacity at AVR_ALPHA_MAX, each
   /// colour channel where it leaves [0, 1], so that the premultiplied colour never exceeds
   /// the opacity. GetWarning() says when nodes lay outside and were so clamped.
-  bool Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color,
-    bool clampColor, double unitDistance, std::string* error);
+  bool Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color, bool clampColor,
+    double unitDistance, std::string* error);
   const std::string& GetWarning() const { return this->Warning; }
 
   double Opacity(double s) const;
@@ -294,7 +297,8 @@ public:
   /// AVR_BLOCK_SHARP where a sharp knot lies within it, AVR_BLOCK_PLAIN elsewhere.
   int GetBlockKind(const glm::ivec3& b) const
   {
-    return this->Kinds[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
+    return this
+      ->Kinds[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
   }
 
   /// How many sharp (onset) knots the pieces' starts 1..piece hold: a knot lies between the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The reference integrator: right to a stated bound, for judging the others.
 //
 // Along a ray the trilinear field is a cubic in t inside each cell, and the transfer functions
@@ -23,7 +25,7 @@ namespace avr
 {
 namespace
 {
-constexpr int PanelOrder = 16;    // Gauss-Legendre nodes per panel: exact to degree 31
+constexpr int PanelOrder = 16; // Gauss-Legendre nodes per panel: exact to degree 31
 // Bisections of a piece before its panels are taken as they are: down to 2^-50 of a piece, a
 // layer of optical depth 1 even where tau is 1e15 per cell.
 constexpr int MaxPanelDepth = 50;
@@ -41,8 +43,8 @@ constexpr double FitSpacing = 0.25;
 
 struct PanelRule
 {
-  std::array<double, PanelOrder> X;                            // nodes on [0, 1]
-  std::array<double, PanelOrder> W;                            // weights on [0, 1]
+  std::array<double, PanelOrder> X;                           // nodes on [0, 1]
+  std::array<double, PanelOrder> W;                           // weights on [0, 1]
   std::array<std::array<double, PanelOrder>, PanelOrder> Cum; // int_0^X[k] of node j's basis
 };
 
@@ -115,9 +117,18 @@ struct CellCubic
 {
   double Ta, Tb;
   double C[4];
-  double V(double t) const { return ((t - this->Ta) / (this->Tb - this->Ta) - FitFirst) / FitSpacing; }
-  double T(double v) const { return this->Ta + (this->Tb - this->Ta) * (FitFirst + FitSpacing * v); }
-  double S(double v) const { return ((this->C[3] * v + this->C[2]) * v + this->C[1]) * v + this->C[0]; }
+  double V(double t) const
+  {
+    return ((t - this->Ta) / (this->Tb - this->Ta) - FitFirst) / FitSpacing;
+  }
+  double T(double v) const
+  {
+    return this->Ta + (this->Tb - this->Ta) * (FitFirst + FitSpacing * v);
+  }
+  double S(double v) const
+  {
+    return ((this->C[3] * v + this->C[2]) * v + this->C[1]) * v + this->C[0];
+  }
 };
 
 // Newton's forward differences at v = 0, 1, 2, 3 turned into monomial coefficients.
@@ -214,8 +225,8 @@ Panel Combine(const Panel& left, const Panel& right)
     left.Absorbed + through * right.Absorbed, left.FrontColor };
 }
 
-Panel IntegratePanel(const TransferFunction& transfer, const CellCubic& cubic, double p, double q,
-  int& evaluations)
+Panel IntegratePanel(
+  const TransferFunction& transfer, const CellCubic& cubic, double p, double q, int& evaluations)
 {
   const PanelRule& rule = GetPanelRule();
   const double len = q - p;
@@ -288,8 +299,8 @@ Panel RefinePanel(const TransferFunction& transfer, const CellCubic& cubic, doub
   ++result.Rejections;
   const Panel l =
     RefinePanel(transfer, cubic, p, m, left, Tp, 0.5 * tolerance, depth + 1, maxSteps, result);
-  const Panel r = RefinePanel(transfer, cubic, m, q, right, Tp * std::exp(-l.Tau),
-    0.5 * tolerance, depth + 1, maxSteps, result);
+  const Panel r = RefinePanel(transfer, cubic, m, q, right, Tp * std::exp(-l.Tau), 0.5 * tolerance,
+    depth + 1, maxSteps, result);
   return Combine(l, r);
 }
 
@@ -327,7 +338,8 @@ RayResult IntegrateReference(const Scene& scene, const Ray& ray, const Settings&
   const TransferFunction& transfer = *scene.Transfer;
   const double L = ray.Length();
   const double stopT = settings.ReferenceTolerance * AVR_TERMINATION_FRACTION;
-  const double tolerancePerLength = settings.ReferenceTolerance * (1.0 - AVR_TERMINATION_FRACTION) / L;
+  const double tolerancePerLength =
+    settings.ReferenceTolerance * (1.0 - AVR_TERMINATION_FRACTION) / L;
   const std::vector<double> faces = CellFaces(field, ray);
   double T = 1.0;
   glm::dvec3 color(0.0);
@@ -379,9 +391,8 @@ RayResult IntegrateReference(const Scene& scene, const Ray& ray, const Settings&
         continue;
       }
       const Panel coarse = IntegratePanel(transfer, cubic, p, q, result.Evaluations);
-      const Panel piece =
-        RefinePanel(transfer, cubic, p, q, coarse, T, tolerancePerLength * (q - p), 0,
-          settings.MaxStepsPerRay, result);
+      const Panel piece = RefinePanel(transfer, cubic, p, q, coarse, T,
+        tolerancePerLength * (q - p), 0, settings.MaxStepsPerRay, result);
       color += T * piece.Light;
       T *= std::exp(-piece.Tau);
     }

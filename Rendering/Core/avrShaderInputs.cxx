@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "avrShaderInputs.h"
 
 #include "avrConstants.h"
@@ -44,8 +46,8 @@ std::string ShaderDefines(const ShaderSwitches& s)
 std::string ShaderDeclarations(const ShaderSwitches& switches, const ShaderSources& sources)
 {
   const std::string& integrator = switches.IntegrationMethod == Method::Riemann ? sources.Riemann
-    : switches.Control == ErrorControl::Paper                                  ? sources.Paper
-                                                                               : sources.Budget;
+    : switches.Control == ErrorControl::Paper                                   ? sources.Paper
+                                                                                : sources.Budget;
   return ShaderDefines(switches) + sources.Constants + "\n" + sources.Model + "\n" + integrator +
     "\n" + sources.RayCast + "\n";
 }
@@ -232,8 +234,8 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
 }
 
 //------------------------------------------------------------------------------
-std::vector<ShaderUniform> ShaderUniforms(const Settings& s, const ShaderTables& t,
-  const ShaderView& view, int blockUnit, int transferUnit)
+std::vector<ShaderUniform> ShaderUniforms(
+  const Settings& s, const ShaderTables& t, const ShaderView& view, int blockUnit, int transferUnit)
 {
   auto f = [](const char* name, std::vector<float> values) {
     return ShaderUniform{ name, false, std::move(values) };

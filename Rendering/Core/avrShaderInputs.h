@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What the GLSL integrator reads besides VTK's own volume texture and what it is compiled with:
 // the switches, the min-max block grid and the transfer functions' pieces in VTK's table
 // coordinates, and the uniforms. Computed here once, VTK-free, for the compiled mapper and for
@@ -50,18 +52,18 @@ std::string ShaderToleranceWarning(double tolerance);
 /// fills it from VTK's objects, and the rule and its words are the core's.
 struct ShaderSceneTraits
 {
-  bool ImageData = true;         // the input is vtkImageData
-  bool CompositeBlend = true;    // the blend mode
+  bool ImageData = true;          // the input is vtkImageData
+  bool CompositeBlend = true;     // the blend mode
   bool OneComponentPoints = true; // the selected array: one component of point scalars
   bool Shade = false;
   bool TransferFunction2D = false;
   bool GradientOpacity = false;
   bool Cropping = false;
   bool Mask = false;
-  bool Oriented = false;          // a direction matrix other than identity
+  bool Oriented = false;               // a direction matrix other than identity
   bool SingleSliceUnsupported = false; // an axis of one point, where the mapper has no slab
-  bool Unreadable = false;        // the model refused the input or property (and said why)
-  int PieceCount = 0;             // of the transfer functions (ShaderTables::PieceCount)
+  bool Unreadable = false;             // the model refused the input or property (and said why)
+  int PieceCount = 0;                  // of the transfer functions (ShaderTables::PieceCount)
 };
 
 /// Empty where the GLSL integrator draws such a scene, else what it does not model: the stock
@@ -108,7 +110,7 @@ struct ShaderTables
 {
   glm::ivec3 Dimensions{ 0 }; // points per axis
   glm::ivec3 BlockCount{ 0 };
-  std::vector<float> Blocks;  // per block: min, max, slope bound, kind (AVR_BLOCK_*)
+  std::vector<float> Blocks; // per block: min, max, slope bound, kind (AVR_BLOCK_*)
   /// Per piece ShaderPieceTexels RGBA texels; rows padded to 2^PieceSearchSteps.
   std::vector<float> Transfer;
   int PieceCount = 0; // more than ShaderMaxPieces: the shader cannot take them
@@ -117,7 +119,7 @@ struct ShaderTables
   float TexelMap[2] = { 0.0f, 0.0f };
   double UnitDistance = 1.0;
   double VoxelSize = 1.0;
-  glm::dvec3 Origin{ 0.0 };  // the field's first point, in data coordinates
+  glm::dvec3 Origin{ 0.0 }; // the field's first point, in data coordinates
   glm::dvec3 Spacing{ 1.0 };
   // The whole dataset's box (the field's own where it is the whole), in index coordinates.
   glm::dvec3 WholeMin{ 0.0 };

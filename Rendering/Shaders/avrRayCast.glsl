@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper's replacement of VTK's per-sample compositing: it runs once per fragment, in the
 // first pass of VTK's marching loop, integrates the whole ray and ends the loop.
 void avrCastRay()

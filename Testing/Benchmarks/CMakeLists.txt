@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark's quick mode is a test: it checks that every output is written and consistent,
 # never the timings. It needs the Python package and matplotlib (Module/setup.sh installs it).
 add_test(NAME AdaptiveVolumeBenchmark-Quick

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The benchmark's quick mode, end to end: it writes every output, and the outputs agree with
 each other and with what the methods are known to do. Timings are not checked.
 Argument: a temporary directory."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Speed against error: the benchmark that reproduces the paper's tables for this project's paths
 and for the peers a user would pick instead.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What avr_benchmark.py measured, written out: raw numbers (CSV, JSON), a Markdown report in
 the paper's layout, a Pareto plot, error heat-maps beside the reference, a convergence plot, and
 optionally the README's results section."""

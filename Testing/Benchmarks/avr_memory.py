@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Memory of the CPU path and the mapper on an n^3 uint8 volume, in one process: resident and
 peak (VmRSS, VmHWM) over the input's, after each. The peak is reset once the input is made.
 

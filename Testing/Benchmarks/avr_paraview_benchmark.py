@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The benchmark's ParaView rows, pvbatch's side (run-benchmark-paraview.sh runs it, on 1 rank
 and on 2 through MPI): the test scene (Testing/ParaView/avr_pvscene.py) at PIXELS^2 drawn as
 "Adaptive Volume" (coupled, budget control) at each tolerance, by the same representation's

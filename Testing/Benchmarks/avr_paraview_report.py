@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The benchmark's ParaView rows, the measuring side (Debian's VTK; run-benchmark-paraview.sh
 runs it): each screenshot avr_paraview_benchmark.py saved against the CPU reference of the
 whole volume, and a Markdown table of frame times and errors, per rank count, with the

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A PyPI vtk wheel trimmed to what the package and the benchmark import: their vtkmodules, the
 modules those load in turn, the shared libraries all of them need, and vtkmodules' Python
 helpers. The GPU run (run-benchmark-gpu.sh) takes it to a machine that has no VTK and takes

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark's GL rows on a machine with an NVIDIA GPU and no VTK, no network and few files
 # to take along (the device tool: 64 MiB with the checkout). Three steps:
 #

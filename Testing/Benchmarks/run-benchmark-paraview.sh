@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark's ParaView rows: frame time and error of the "Adaptive Volume" representation
 # against its own Riemann sum at each step and ParaView's stock "Volume", on 1 rank and on 2
 # (MPI), in one run; the table goes to Testing/Benchmarks/Results/paraview.md (or OUTPUT).

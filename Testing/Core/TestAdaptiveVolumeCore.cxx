@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the VTK-free numerical core: closed forms, convergence orders, the reference's
 // own accuracy, and the hard cases along single rays.
 //
@@ -130,7 +132,8 @@ void ClosedForms()
   // A constant field: I = C (1 - exp(-tau L)).
   {
     const double s0 = 0.6, alpha = 0.05;
-    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [&](const glm::dvec3&) { return s0; });
+    const Volume v =
+      MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [&](const glm::dvec3&) { return s0; });
     const TransferFunction t = MakeTransfer({ { 0.0, alpha }, { 1.0, alpha } }, orange);
     const glm::dvec3 o(-5.0, 10.0, 7.0), d(1.0, 0.25, 0.1);
     Ray ray;
@@ -144,7 +147,8 @@ void ClosedForms()
     {
       for (Method m : { Method::Coupled, Method::Decoupled })
       {
-        const double e = MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
+        const double e =
+          MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
         Check(e <= eps, Label("constant field", m, eps).c_str(), e, eps);
       }
     }
@@ -164,8 +168,8 @@ void ClosedForms()
       MakeRay(brick, glm::dvec3(4.0, 4.0, z), glm::dvec3(0.0, 0.0, 1.0), ray);
       const double whole = 8.0 - std::max(z, 0.0);
       Check(std::abs(ray.Length() - 4.0) < 1e-12, "brick: the ray's own length", ray.Length(), 4.0);
-      Check(std::abs(ray.BudgetLength - whole) < 1e-12, "brick: the budget's length, the whole box's",
-        ray.BudgetLength, whole);
+      Check(std::abs(ray.BudgetLength - whole) < 1e-12,
+        "brick: the budget's length, the whole box's", ray.BudgetLength, whole);
     }
   }
 
@@ -173,12 +177,14 @@ void ClosedForms()
   // G(s) = ((1 - a s) ln(1 - a s) + a s) / a for alpha(s) = a s, u = 1.
   {
     const double a = 0.05;
-    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 63.0; });
+    const Volume v = MakeVolume(
+      dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 63.0; });
     const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, a } }, orange);
     const glm::dvec3 o(-3.0, 2.0, 1.0), d(1.0, 0.3, 0.2);
     Ray ray;
     MakeRay(v, o, d, ray);
-    const double s0 = (o.x + ray.T0 * ray.Direction.x) / 63.0, s1 = (o.x + ray.T1 * ray.Direction.x) / 63.0;
+    const double s0 = (o.x + ray.T0 * ray.Direction.x) / 63.0,
+                 s1 = (o.x + ray.T1 * ray.Direction.x) / 63.0;
     auto G = [a](double s) { return ((1.0 - a * s) * std::log(1.0 - a * s) + a * s) / a; };
     const double T = std::exp(-ray.Length() / (s1 - s0) * (G(s1) - G(s0)));
     const glm::dvec4 exact(Orange * (1.0 - T), 1.0 - T);
@@ -186,7 +192,8 @@ void ClosedForms()
     {
       for (Method m : { Method::Coupled, Method::Decoupled })
       {
-        const double e = MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
+        const double e =
+          MaxChannelError(Integrate(v, t, o, d, With(m, ErrorControl::Budget, eps)).Rgba, exact);
         Check(e <= eps, Label("linear ramp", m, eps).c_str(), e, eps);
       }
     }
@@ -200,11 +207,14 @@ void ClosedForms()
   // Two slabs (nearest reconstruction): s = 0.2 for x < 31.5, 0.8 beyond;
   // I = C1 (1 - T1) + T1 C2 (1 - T2).
   {
-    const Volume v = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0),
+    const Volume v = MakeVolume(
+      dims, glm::dvec3(0.0), glm::dvec3(1.0),
       [](const glm::dvec3& p) { return p.x < 31.5 ? 0.2 : 0.8; }, true);
-    const TransferFunction t = MakeTransfer({ { 0.0, 0.02 }, { 1.0, 0.1 } }, { { 0.0, Blue }, { 1.0, Orange } });
+    const TransferFunction t =
+      MakeTransfer({ { 0.0, 0.02 }, { 1.0, 0.1 } }, { { 0.0, Blue }, { 1.0, Orange } });
     const glm::dvec3 o(-2.0, 20.0, 20.0), d(1.0, 0.0, 0.0);
-    const double tau1 = -std::log(1.0 - (0.02 + 0.08 * 0.2)), tau2 = -std::log(1.0 - (0.02 + 0.08 * 0.8));
+    const double tau1 = -std::log(1.0 - (0.02 + 0.08 * 0.2)),
+                 tau2 = -std::log(1.0 - (0.02 + 0.08 * 0.8));
     const glm::dvec3 c1 = glm::mix(Blue, Orange, 0.2), c2 = glm::mix(Blue, Orange, 0.8);
     const double T1 = std::exp(-tau1 * 31.5), T2 = std::exp(-tau2 * 31.5);
     const glm::dvec4 exact(c1 * (1.0 - T1) + T1 * c2 * (1.0 - T2), 1.0 - T1 * T2);
@@ -228,7 +238,8 @@ void Convergence()
   // Errors must stay far above round-off at the finest step: a strongly varying integrand.
   const Volume v = MakeVolume(glm::ivec3(48), glm::dvec3(0.0), glm::dvec3(1.0),
     [](const glm::dvec3& p) { return 0.02 + (0.5 * p.x + 0.3 * p.y + 0.2 * p.z) / 48.0; });
-  const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.7 } }, { { 0.0, Blue }, { 1.0, Orange } }, 4.0);
+  const TransferFunction t =
+    MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.7 } }, { { 0.0, Blue }, { 1.0, Orange } }, 4.0);
   const glm::dvec3 o(-4.0, 3.0, 2.0), d(1.0, 0.35, 0.25);
   Settings ref = With(Method::Reference);
   ref.ReferenceTolerance = 1e-12;
@@ -243,13 +254,26 @@ void Convergence()
   };
   const std::vector<Case> cases = {
     { "midpoint Riemann: error ~ h^2", 1.8, 2.2,
-      [](double h) { Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12); s.RiemannStep = h; return s; } },
+      [](double h) {
+        Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12);
+        s.RiemannStep = h;
+        return s;
+      } },
     { "stock-placement Riemann: error ~ h^1", 0.8, 1.2,
-      [](double h) { Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12); s.RiemannStep = h; s.Placement = RiemannPlacement::Stock; return s; } },
+      [](double h) {
+        Settings s = With(Method::Riemann, ErrorControl::Budget, 1e-12);
+        s.RiemannStep = h;
+        s.Placement = RiemannPlacement::Stock;
+        return s;
+      } },
     // The paper control accepts every step at h_min: with h0 = h_min = h_max it is the
     // composite Simpson rule (the budget control would refine below h_min).
     { "fixed-step Simpson (paper, h0 = h_min = h_max): error ~ h^4", 3.7, 4.5,
-      [](double h) { Settings s = With(Method::Coupled, ErrorControl::Paper, 1e-12); s.InitialStep = s.MinStep = s.MaxStep = h; return s; } },
+      [](double h) {
+        Settings s = With(Method::Coupled, ErrorControl::Paper, 1e-12);
+        s.InitialStep = s.MinStep = s.MaxStep = h;
+        return s;
+      } },
   };
   for (const Case& c : cases)
   {
@@ -260,7 +284,8 @@ void Convergence()
       std::printf("        %-52s h=%-6g error %.3e\n", c.Name, h, errors.back());
     }
     const double slope = Slope(steps, errors);
-    Check(slope >= c.Low && slope <= c.High, (std::string(c.Name) + ": slope").c_str(), slope, c.High);
+    Check(
+      slope >= c.Low && slope <= c.High, (std::string(c.Name) + ": slope").c_str(), slope, c.High);
   }
 }
 
@@ -270,11 +295,14 @@ void Convergence()
 void Reference()
 {
   const int n = 32;
-  const Volume v = MakeVolume(glm::ivec3(n), glm::dvec3(0.0), glm::dvec3(1.0), [n](const glm::dvec3& p) {
-    return MarschnerLobb(-1.0 + 2.0 * p.x / (n - 1), -1.0 + 2.0 * p.y / (n - 1), -1.0 + 2.0 * p.z / (n - 1), 6.0, 0.25);
-  });
-  const TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.49, 0.0 }, { 0.5, 0.8 }, { 0.51, 0.0 }, { 1.0, 0.05 } },
-    { { 0.0, Blue }, { 1.0, Orange } });
+  const Volume v =
+    MakeVolume(glm::ivec3(n), glm::dvec3(0.0), glm::dvec3(1.0), [n](const glm::dvec3& p) {
+      return MarschnerLobb(-1.0 + 2.0 * p.x / (n - 1), -1.0 + 2.0 * p.y / (n - 1),
+        -1.0 + 2.0 * p.z / (n - 1), 6.0, 0.25);
+    });
+  const TransferFunction t =
+    MakeTransfer({ { 0.0, 0.0 }, { 0.49, 0.0 }, { 0.5, 0.8 }, { 0.51, 0.0 }, { 1.0, 0.05 } },
+      { { 0.0, Blue }, { 1.0, Orange } });
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (double tolerance : { 1e-4, 1e-6, 1e-8 })
@@ -282,8 +310,10 @@ void Reference()
     double worst = 0.0, worstEstimate = 0.0;
     for (int r = 0; r < 40; ++r)
     {
-      const glm::dvec3 o = glm::dvec3(15.5) + 40.0 * glm::normalize(glm::dvec3(u(random), u(random), u(random)));
-      const glm::dvec3 d = glm::dvec3(15.5 + 8 * u(random), 15.5 + 8 * u(random), 15.5 + 8 * u(random)) - o;
+      const glm::dvec3 o =
+        glm::dvec3(15.5) + 40.0 * glm::normalize(glm::dvec3(u(random), u(random), u(random)));
+      const glm::dvec3 d =
+        glm::dvec3(15.5 + 8 * u(random), 15.5 + 8 * u(random), 15.5 + 8 * u(random)) - o;
       Settings s = With(Method::Reference);
       s.ReferenceTolerance = 1e-12;
       const glm::dvec4 truth = Integrate(v, t, o, d, s).Rgba;
@@ -307,7 +337,8 @@ void HardCases()
   const int n = 40;
   auto ml = [n](const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& spacing) {
     const glm::dvec3 g = (p - origin) / spacing;
-    return MarschnerLobb(-1.0 + 2.0 * g.x / (n - 1), -1.0 + 2.0 * g.y / (n - 1), -1.0 + 2.0 * g.z / (n - 1), 6.0, 0.25);
+    return MarschnerLobb(-1.0 + 2.0 * g.x / (n - 1), -1.0 + 2.0 * g.y / (n - 1),
+      -1.0 + 2.0 * g.z / (n - 1), 6.0, 0.25);
   };
   const std::vector<std::pair<double, glm::dvec3>> color = { { 0.0, Blue }, { 1.0, Orange } };
   struct Case
@@ -334,18 +365,23 @@ void HardCases()
 
   const glm::dvec3 zero(0.0), one(1.0);
   {
-    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    Volume v =
+      MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
     // Half-width 0.002 of the range: far narrower than h_min along any ray.
-    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.498, 0.0 }, { 0.5, 0.9 }, { 0.502, 0.0 }, { 1.0, 0.0 } }, color);
+    TransferFunction t = MakeTransfer(
+      { { 0.0, 0.0 }, { 0.498, 0.0 }, { 0.5, 0.9 }, { 0.502, 0.0 }, { 1.0, 0.0 } }, color);
     cases.push_back({ "spike narrower than h_min", v, t, randomRays(v, 150) });
   }
   {
-    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
-    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.55, 0.0 }, { 0.6, 1.0 }, { 0.7, 1.0 }, { 0.75, 0.0 } }, color);
+    Volume v =
+      MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    TransferFunction t = MakeTransfer(
+      { { 0.0, 0.0 }, { 0.55, 0.0 }, { 0.6, 1.0 }, { 0.7, 1.0 }, { 0.75, 0.0 } }, color);
     cases.push_back({ "alpha = 1 band", v, t, randomRays(v, 150) });
   }
   {
-    Volume v = MakeVolume(glm::ivec3(16), zero, one, [](const glm::dvec3& p) { return p == glm::dvec3(7, 8, 9) ? 1.0 : 0.0; });
+    Volume v = MakeVolume(glm::ivec3(16), zero, one,
+      [](const glm::dvec3& p) { return p == glm::dvec3(7, 8, 9) ? 1.0 : 0.0; });
     TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.9 } }, color);
     std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
     for (double dy : { -0.6, -0.3, 0.0, 0.2, 0.45, 0.9 })
@@ -354,30 +390,35 @@ void HardCases()
     cases.push_back({ "zero except one voxel", v, t, rays });
   }
   {
-    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    Volume v =
+      MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
     TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.3 } }, color);
     const double e = n - 1;
     cases.push_back({ "grazing rays: along faces, edges, through corners", v, t,
-      { { { -5.0, 0.0, 10.0 }, { 1.0, 0.0, 0.0 } },       // in the face y = 0
-        { { -5.0, 0.0, 0.0 }, { 1.0, 0.0, 0.0 } },        // along the edge y = z = 0
-        { { -5.0, e, e }, { 1.0, 0.0, 0.0 } },            // along the far edge
-        { { -1.0, -1.0, -1.0 }, { 1.0, 1.0, 1.0 } },      // the main diagonal, corner to corner
-        { { -1.0, 1.0, e + 1.0 }, { 1.0, -1.0, -1.0 } },  // touches the corner (0, 0, e) only
+      { { { -5.0, 0.0, 10.0 }, { 1.0, 0.0, 0.0 } },         // in the face y = 0
+        { { -5.0, 0.0, 0.0 }, { 1.0, 0.0, 0.0 } },          // along the edge y = z = 0
+        { { -5.0, e, e }, { 1.0, 0.0, 0.0 } },              // along the far edge
+        { { -1.0, -1.0, -1.0 }, { 1.0, 1.0, 1.0 } },        // the main diagonal, corner to corner
+        { { -1.0, 1.0, e + 1.0 }, { 1.0, -1.0, -1.0 } },    // touches the corner (0, 0, e) only
         { { -5.0, 1e-9, 20.0 }, { 1.0, 0.0, 1e-12 } } } }); // just inside a face
   }
   {
     const glm::dvec3 origin(-3.0, 2.0, 5.0), spacing(0.5, 1.0, 2.0);
-    Volume v = MakeVolume(glm::ivec3(n), origin, spacing, [&](const glm::dvec3& p) { return ml(p, origin, spacing); });
-    TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 0.3, 0.0 }, { 0.6, 0.2 }, { 1.0, 0.05 } }, color, 0.7);
+    Volume v = MakeVolume(
+      glm::ivec3(n), origin, spacing, [&](const glm::dvec3& p) { return ml(p, origin, spacing); });
+    TransferFunction t =
+      MakeTransfer({ { 0.0, 0.0 }, { 0.3, 0.0 }, { 0.6, 0.2 }, { 1.0, 0.05 } }, color, 0.7);
     cases.push_back({ "anisotropic spacing, non-zero origin", v, t, randomRays(v, 150) });
   }
   {
-    Volume v = MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
+    Volume v =
+      MakeVolume(glm::ivec3(n), zero, one, [&](const glm::dvec3& p) { return ml(p, zero, one); });
     TransferFunction t = MakeTransfer({ { 0.0, 0.0 }, { 1.0, 0.2 } }, color);
     std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
     for (int i = 0; i < 20; ++i)
-      rays.push_back({ glm::dvec3(19.5 + 10 * u(random), 19.5 + 10 * u(random), 19.5 + 10 * u(random)),
-        glm::dvec3(u(random), u(random), u(random)) });
+      rays.push_back(
+        { glm::dvec3(19.5 + 10 * u(random), 19.5 + 10 * u(random), 19.5 + 10 * u(random)),
+          glm::dvec3(u(random), u(random), u(random)) });
     cases.push_back({ "rays starting inside the volume", v, t, rays });
   }
 
@@ -391,8 +432,10 @@ void HardCases()
         long evaluations = 0;
         for (const auto& r : c.Rays)
         {
-          const glm::dvec4 truth = Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
-          const RayResult result = Integrate(c.Field, c.Transfer, r.first, r.second, With(m, ErrorControl::Budget, eps));
+          const glm::dvec4 truth =
+            Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
+          const RayResult result =
+            Integrate(c.Field, c.Transfer, r.first, r.second, With(m, ErrorControl::Budget, eps));
           worst = std::max(worst, MaxChannelError(result.Rgba, truth));
           evaluations += result.Evaluations;
         }
@@ -413,18 +456,22 @@ void HardCases()
     for (size_t i = 0; i < 20; ++i)
     {
       const auto& r = c.Rays[i];
-      const glm::dvec4 truth = Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
+      const glm::dvec4 truth =
+        Integrate(c.Field, c.Transfer, r.first, r.second, With(Method::Reference)).Rgba;
       const RayResult result = Integrate(c.Field, c.Transfer, r.first, r.second, s);
       worst = std::max(worst, MaxChannelError(result.Rgba, truth));
       truncated += result.Truncated ? 1 : 0;
       most = std::max(most, result.Steps);
     }
-    Check(truncated == 0, "eps 1e-6: no ray reaches the step bound (most steps)", most, s.MaxStepsPerRay);
-    Check(worst <= 1e-6 + 1e-7, "eps 1e-6: error against the reference (+ its 1e-7)", worst, 1e-6 + 1e-7);
+    Check(truncated == 0, "eps 1e-6: no ray reaches the step bound (most steps)", most,
+      s.MaxStepsPerRay);
+    Check(worst <= 1e-6 + 1e-7, "eps 1e-6: error against the reference (+ its 1e-7)", worst,
+      1e-6 + 1e-7);
     // The bound itself stops a ray that would need more.
     s.MaxStepsPerRay = 50;
     const RayResult cut = Integrate(c.Field, c.Transfer, c.Rays[0].first, c.Rays[0].second, s);
-    Check(cut.Truncated && cut.Steps == 50, "MaxStepsPerRay = 50 cuts the ray at 50 steps", cut.Steps, 50);
+    Check(cut.Truncated && cut.Steps == 50, "MaxStepsPerRay = 50 cuts the ray at 50 steps",
+      cut.Steps, 50);
   }
 }
 
@@ -437,7 +484,8 @@ void Hostile()
   const glm::ivec3 dims(8, 8, 8);
   const glm::dvec3 o(-3.0, -2.0, -4.0), d(1.0, 0.7, 0.9);
   const glm::dvec3 color(0.9, 0.5, 0.1);
-  const Volume flat = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3&) { return 0.5; });
+  const Volume flat =
+    MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3&) { return 0.5; });
   struct Variant
   {
     const char* Name;
@@ -469,31 +517,39 @@ void Hostile()
       const glm::dvec4 truth(color * absorbed, absorbed);
       const RayResult r = Integrate(flat, t, o, d, With(v.M, v.C));
       const glm::dvec4 c = r.Rgba;
-      const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+      const bool finite =
+        std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
       broken += finite && glm::all(glm::greaterThanEqual(glm::dvec3(c), glm::dvec3(0.0))) &&
-          glm::all(glm::lessThanEqual(glm::dvec3(c), glm::dvec3(c.w))) && c.w <= 1.0 ? 0 : 1;
+          glm::all(glm::lessThanEqual(glm::dvec3(c), glm::dvec3(c.w))) && c.w <= 1.0
+        ? 0
+        : 1;
       worst = std::max(worst, finite ? MaxChannelError(c, truth) : 1.0);
     }
     char what[120];
     std::snprintf(what, sizeof(what), "tau h 1e-6 .. 1e6, %s: rays off 0 <= rgb <= a <= 1", v.Name);
     Check(broken == 0, what, broken, 0);
-    std::snprintf(what, sizeof(what), "tau h 1e-6 .. 1e6, %s: error against the closed form", v.Name);
+    std::snprintf(
+      what, sizeof(what), "tau h 1e-6 .. 1e6, %s: error against the closed form", v.Name);
     Check(worst <= v.Bound, what, worst, v.Bound);
   }
 
   // Colour nodes outside [0, 1]: each channel clamped between the nodes, as the same function
   // with its bends written out as nodes (red 2 - 3 s, blue -1 + 4 s on the ramp s = x / 7).
   {
-    const Volume ramp = MakeVolume(dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 7.0; });
+    const Volume ramp = MakeVolume(
+      dims, glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x / 7.0; });
     const std::vector<std::pair<double, double>> opacity = { { 0.0, 0.0 }, { 1.0, 0.5 } };
-    const TransferFunction wild = MakeTransfer(opacity, { { 0.0, { 2.0, 0.5, -1.0 } }, { 1.0, { -1.0, 0.5, 3.0 } } });
+    const TransferFunction wild =
+      MakeTransfer(opacity, { { 0.0, { 2.0, 0.5, -1.0 } }, { 1.0, { -1.0, 0.5, 3.0 } } });
     std::vector<std::pair<double, glm::dvec3>> written;
     for (double x : { 0.0, 0.25, 1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0 })
     {
-      written.push_back({ x, glm::clamp(glm::dvec3(2.0 - 3.0 * x, 0.5, -1.0 + 4.0 * x), 0.0, 1.0) });
+      written.push_back(
+        { x, glm::clamp(glm::dvec3(2.0 - 3.0 * x, 0.5, -1.0 + 4.0 * x), 0.0, 1.0) });
     }
     const TransferFunction tame = MakeTransfer(opacity, written);
-    Check(!wild.GetWarning().empty(), "colours outside [0, 1]: a warning says they are clamped", 1, 1);
+    Check(
+      !wild.GetWarning().empty(), "colours outside [0, 1]: a warning says they are clamped", 1, 1);
     Check(tame.GetWarning().empty(), "colours inside [0, 1]: no warning", 0, 0);
     double worst = 0.0;
     for (const Variant& v : variants)
@@ -503,10 +559,13 @@ void Hostile()
         const glm::dvec3 from(-2.0, y, -3.0), dir(1.0, 0.1, 1.0);
         const glm::dvec4 a = Integrate(ramp, wild, from, dir, With(v.M, v.C)).Rgba;
         const glm::dvec4 b = Integrate(ramp, tame, from, dir, With(v.M, v.C)).Rgba;
-        worst = std::max(worst, MaxChannelError(a, b) + (glm::any(glm::greaterThan(glm::dvec3(a), glm::dvec3(a.w))) ? 1.0 : 0.0));
+        worst = std::max(worst,
+          MaxChannelError(a, b) +
+            (glm::any(glm::greaterThan(glm::dvec3(a), glm::dvec3(a.w))) ? 1.0 : 0.0));
       }
     }
-    Check(worst <= 1e-9, "colours outside [0, 1]: as the clamped function written out", worst, 1e-9);
+    Check(
+      worst <= 1e-9, "colours outside [0, 1]: as the clamped function written out", worst, 1e-9);
   }
 
   // Non-finite nodes are refused, naming the node.
@@ -520,7 +579,8 @@ void Hostile()
       "a NaN opacity position is refused, naming node 1", opacityRefused, 1);
     error.clear();
     const bool colorRefused = !t.Set({ { 0.0, glm::dvec3(0.3) } }, true,
-      { { 0.0, color }, { 1.0, glm::dvec3(0.0, std::numeric_limits<double>::infinity(), 0.0) } }, true, 1.0, &error);
+      { { 0.0, color }, { 1.0, glm::dvec3(0.0, std::numeric_limits<double>::infinity(), 0.0) } },
+      true, 1.0, &error);
     Check(colorRefused && error.find("colour transfer function's node 1") != std::string::npos,
       "an infinite colour is refused, naming node 1", colorRefused, 1);
   }
@@ -529,29 +589,35 @@ void Hostile()
   {
     Settings s;
     s.Tolerance = 1.0;
-    Check(Validate(s).find("Tolerance must be below 1") != std::string::npos, "Tolerance 1 is refused", 1, 1);
+    Check(Validate(s).find("Tolerance must be below 1") != std::string::npos,
+      "Tolerance 1 is refused", 1, 1);
     s = Settings();
     s.ReferenceTolerance = 0.1 * MinReferenceTolerance;
     Check(Validate(s).find("ReferenceTolerance must be at least") != std::string::npos,
-      "ReferenceTolerance below what double resolves is refused", s.ReferenceTolerance, MinReferenceTolerance);
+      "ReferenceTolerance below what double resolves is refused", s.ReferenceTolerance,
+      MinReferenceTolerance);
     s = Settings();
     s.InitialStep = s.MinStep = s.MaxStep = 2.0 * AVR_SAMPLE_CELLS;
     Check(Validate(s).find("MinStep") != std::string::npos,
-      "budget control: a MinStep at which no step is refined is refused", s.MinStep, 2.0 * AVR_SAMPLE_CELLS);
+      "budget control: a MinStep at which no step is refined is refused", s.MinStep,
+      2.0 * AVR_SAMPLE_CELLS);
     s.Control = ErrorControl::Paper;
     Check(Validate(s).empty(), "paper control: the same fixed step is taken", s.MinStep, s.MinStep);
     s = Settings();
     s.IntegrationMethod = static_cast<Method>(42);
-    Check(Validate(s).find("IntegrationMethod must be one of") != std::string::npos, "IntegrationMethod 42 is refused", 42, 3);
+    Check(Validate(s).find("IntegrationMethod must be one of") != std::string::npos,
+      "IntegrationMethod 42 is refused", 42, 3);
   }
 
   // The reference stops at MaxStepsPerRay, and says so.
   {
-    const TransferFunction t = MakeTransfer({ { 0.0, 0.5 }, { 1.0, 0.5 } }, { { 0.0, color }, { 1.0, color } }, 1e-12);
+    const TransferFunction t =
+      MakeTransfer({ { 0.0, 0.5 }, { 1.0, 0.5 } }, { { 0.0, color }, { 1.0, color } }, 1e-12);
     Settings s = With(Method::Reference);
     s.MaxStepsPerRay = 20;
     const RayResult r = Integrate(flat, t, o, d, s);
-    Check(r.Truncated && r.Steps == s.MaxStepsPerRay, "the reference stops at MaxStepsPerRay = 20 (steps)", r.Steps, 20);
+    Check(r.Truncated && r.Steps == s.MaxStepsPerRay,
+      "the reference stops at MaxStepsPerRay = 20 (steps)", r.Steps, 20);
   }
 }
 } // namespace
@@ -571,7 +637,8 @@ int main(int argc, char* argv[])
     Hostile();
   else
   {
-    std::fprintf(stderr, "usage: %s closed-forms|convergence|reference|hard-cases|hostile\n", argv[0]);
+    std::fprintf(
+      stderr, "usage: %s closed-forms|convergence|reference|hard-cases|hostile\n", argv[0]);
     return 2;
   }
   std::printf("%d failed\n", Failures);

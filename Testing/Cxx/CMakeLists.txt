@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests with a baseline image in Testing/Data/Baseline/<Test>.png.
 vtk_add_test_cxx(AdaptiveVolumeRenderingCxxTests tests
   TestAdaptiveVolumeMapperCameraInside.cxx

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What a user of the stock mapper relies on, and the mapper's own promises: changing a
 // tolerance or a step re-renders without a new shader program, changing the method builds one
 // that holds that method's code only;
@@ -10,12 +12,12 @@
 
 #include "vtkExecutive.h"
 #include "vtkExtractVOI.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
-#include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLShaderCache.h"
 #include "vtkShaderProperty.h"
 #include "vtkTestErrorObserver.h"
 
@@ -123,8 +125,8 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   // A user's own replacement on another tag: halve the colour at the end of the ray cast.
   mapper->SetIntegrationMethodToCoupled();
   vtkSmartPointer<vtkImageData> plain = scene.Colour();
-  scene.Volume->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Picking::Exit", true,
-    "//VTK::Picking::Exit\n  g_fragColor.rgb *= 0.5;\n", false);
+  scene.Volume->GetShaderProperty()->AddFragmentShaderReplacement(
+    "//VTK::Picking::Exit", true, "//VTK::Picking::Exit\n  g_fragColor.rgb *= 0.5;\n", false);
   vtkSmartPointer<vtkImageData> halved = scene.Colour();
   const double ratio = Sum(halved, 0) / Sum(plain, 0);
   Expect(std::abs(ratio - 0.5) < 1e-3, "a user's replacement on another tag applies");
@@ -197,8 +199,8 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   messages->Clear();
   mapper->SetBlendModeToMaximumIntensity();
   scene.Colour();
-  const bool warned = messages->GetWarning() &&
-    messages->GetWarningMessage().find("blend mode") != std::string::npos;
+  const bool warned =
+    messages->GetWarning() && messages->GetWarningMessage().find("blend mode") != std::string::npos;
   messages->Clear();
   vtkSmartPointer<vtkImageData> mip = scene.Colour();
   Expect(warned && !messages->GetWarning() && Sum(mip, 3) > 0.0 &&
@@ -249,8 +251,8 @@ int TestAdaptiveVolumeMapperAPI(int, char*[])
   std::ostringstream printed;
   mapper->Print(printed);
   for (const char* key : { "IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
-         "InitialStep", "MinStep", "MaxStep", "RiemannStep", "MaxStepsPerRay",
-         "ExactInterpolation", "EvaluationOutput", "FallbackReason" })
+         "InitialStep", "MinStep", "MaxStep", "RiemannStep", "MaxStepsPerRay", "ExactInterpolation",
+         "EvaluationOutput", "FallbackReason" })
   {
     if (printed.str().find(key) == std::string::npos)
     {

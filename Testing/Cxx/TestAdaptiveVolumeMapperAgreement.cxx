@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The GPU mapper against the CPU path, read back as float, on Marschner-Lobb 64^3 (smooth,
 // perspective), the MRI head (parallel), the opacity spike and the alpha = 1 band:
 // - the same midpoint sum on both paths agrees to float (the transfer functions are evaluated
@@ -40,8 +42,8 @@ vtkSmartPointer<vtkImageData> Cpu(avrtest::Scene& scene, vtkAdaptiveVolumeMapper
 
 int Check(const char* name, vtkImageData* data, const char* preset, int size, bool parallel)
 {
-  std::printf("%s, %s, %d x %d, %s\n", name, preset, size, size,
-    parallel ? "parallel" : "perspective");
+  std::printf(
+    "%s, %s, %d x %d, %s\n", name, preset, size, size, parallel ? "parallel" : "perspective");
   vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property(preset, data);
   avrtest::Scene scene(data, property, size, size);
   scene.View(30.0, 20.0, parallel);
@@ -72,7 +74,8 @@ int Check(const char* name, vtkImageData* data, const char* preset, int size, bo
       gpuCost->Compare(gpu, reference, eps);
       const double ratio = gpuCost->GetMeanEvaluations() / cpuCost->GetMeanEvaluations();
       char label[160];
-      std::snprintf(label, sizeof(label), "%s eps %-5g (%4.0f evals/ray, CPU %4.0f, same on %3.0f%%)",
+      std::snprintf(label, sizeof(label),
+        "%s eps %-5g (%4.0f evals/ray, CPU %4.0f, same on %3.0f%%)",
         scene.Mapper->GetIntegrationMethodAsString(), eps, gpuCost->GetMeanEvaluations(),
         cpuCost->GetMeanEvaluations(), 100.0 * avrtest::SameEvaluations(gpu, cpu, reference));
       const double within = avrtest::Agreement(label, scene.Colour(), reference, eps);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera inside the volume: Marschner-Lobb 64^3 seen from a point inside it, looking
 // along the diagonal (coupled, perspective, wide view angle; smooth transfer function, its
 // opacity per 32 voxels). Rays start at the near plane.

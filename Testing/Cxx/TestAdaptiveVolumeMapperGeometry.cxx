@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Opaque geometry through the volume: a sphere half inside Marschner-Lobb 64^3 (smooth
 // transfer function, its opacity per 16 voxels). The volume ends at the depth buffer (coupled,
 // perspective): the half of the sphere inside the volume is veiled by what lies in front of it,

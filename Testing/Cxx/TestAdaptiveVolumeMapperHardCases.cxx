@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Hard cases on the GPU path, each against the CPU reference of the same view (Marschner-Lobb
 // 64^3, 64 x 64, coupled): the spike transfer function, an alpha = 1 band, a tolerance below
 // what float keeps (raised to it, with one warning; MaxStepsPerRay bounds every ray, and
@@ -49,8 +51,9 @@ bool Agrees(avrtest::Scene& scene, vtkImageData* reference, const char* what, do
   const double cost = scene.Evaluations(reference, &truncated);
   char label[96];
   std::snprintf(label, sizeof(label), "%s, eps %g (%.0f evals/ray)", what, eps, cost);
-  const bool ok = avrtest::Agreement(label, scene.Colour(), reference,
-                    std::max(eps, vtkAdaptiveVolumeMapper::GetMinTolerance())) >= RequiredFraction &&
+  const bool ok =
+    avrtest::Agreement(label, scene.Colour(), reference,
+      std::max(eps, vtkAdaptiveVolumeMapper::GetMinTolerance())) >= RequiredFraction &&
     truncated == 0;
   if (!ok)
   {
@@ -164,14 +167,15 @@ int TestAdaptiveVolumeMapperHardCases(int, char*[])
       for (int i = 0; i < nodes; ++i)
       {
         const double x = static_cast<double>(i) / (nodes - 1);
-        opacity->AddPoint(range[0] + x * (range[1] - range[0]), 0.1 * x * (1.0 + std::sin(40.0 * x)));
+        opacity->AddPoint(
+          range[0] + x * (range[1] - range[0]), 0.1 * x * (1.0 + std::sin(40.0 * x)));
       }
       vtkNew<vtkColorTransferFunction> colour;
       for (int i = 0; i < ColourNodes; ++i)
       {
         const double x = static_cast<double>(i) / (ColourNodes - 1);
-        colour->AddRGBPoint(range[0] + x * (range[1] - range[0]), x,
-          std::fabs(std::sin(7.0 * x)), 1.0 - x);
+        colour->AddRGBPoint(
+          range[0] + x * (range[1] - range[0]), x, std::fabs(std::sin(7.0 * x)), 1.0 - x);
       }
       property->SetScalarOpacity(opacity);
       property->SetColor(colour);

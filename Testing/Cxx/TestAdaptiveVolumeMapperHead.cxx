@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The MRI head (Debian's mricron-data ch2.nii.gz), coupled at epsilon 0.005, parallel
 // projection, from the left side: the profile of the face.
 #include "avrMapperTestScene.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The three methods side by side (columns: Riemann h = 0.5, coupled, decoupled at the default
 // epsilon 0.005) on Marschner-Lobb 64^3 in perspective, with the smooth (top, its opacity per
 // 16 voxels) and the spike (bottom) transfer functions. Riemann shows the spike's banding.

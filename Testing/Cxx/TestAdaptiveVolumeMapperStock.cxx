@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // RIEMANN with the stock placement and the texture unit's filtering is the stock mapper: the
 // same view of Marschner-Lobb 64^3 rendered by vtkOpenGLGPUVolumeRayCastMapper at the same
 // step differs by no more than AllowedMax in any channel of any pixel, AllowedMean on

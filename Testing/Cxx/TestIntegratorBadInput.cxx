@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input gives one clear error, no output garbage, and the next valid call works.
 #include "vtkAdaptiveVolumeIntegrator.h"
 #include "vtkAdaptiveVolumePresets.h"
@@ -89,8 +91,8 @@ int TestIntegratorBadInput(int, char*[])
     observer->Clear();
     integrator->Modified();
     integrator->Update();
-    const bool said = observer->GetError() &&
-      observer->GetErrorMessage().find(message) != std::string::npos;
+    const bool said =
+      observer->GetError() && observer->GetErrorMessage().find(message) != std::string::npos;
     Report(said, what + ": error says \"" + message + "\"");
     if (!said)
     {
@@ -104,27 +106,34 @@ int TestIntegratorBadInput(int, char*[])
   expectError("no input", "No input image data", [&]() { integrator->SetInputData(nullptr); });
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(8, 8, 8);
-  expectError("no point scalars", "no point scalars", [&]() { integrator->SetInputData(noScalars); });
+  expectError(
+    "no point scalars", "no point scalars", [&]() { integrator->SetInputData(noScalars); });
   vtkNew<vtkImageData> threeComponents;
   threeComponents->SetDimensions(8, 8, 8);
   threeComponents->AllocateScalars(VTK_FLOAT, 3);
-  expectError("three components", "3 components", [&]() { integrator->SetInputData(threeComponents); });
+  expectError(
+    "three components", "3 components", [&]() { integrator->SetInputData(threeComponents); });
   vtkNew<vtkImageData> empty;
   empty->SetExtent(0, -1, 0, -1, 0, -1);
   expectError("empty extent", "extent is empty", [&]() { integrator->SetInputData(empty); });
-  expectError("no volume property", "No volume property", [&]() { integrator->SetVolumeProperty(nullptr); });
+  expectError(
+    "no volume property", "No volume property", [&]() { integrator->SetVolumeProperty(nullptr); });
   vtkNew<vtkVolumeProperty> noNodes;
   vtkNew<vtkPiecewiseFunction> emptyOpacity;
   noNodes->SetScalarOpacity(emptyOpacity);
   expectError("opacity function without nodes", "scalar opacity function has no nodes",
     [&]() { integrator->SetVolumeProperty(noNodes); });
-  expectError("tolerance 0", "Tolerance must be positive", [&]() { integrator->SetTolerance(0.0); });
+  expectError(
+    "tolerance 0", "Tolerance must be positive", [&]() { integrator->SetTolerance(0.0); });
   expectError("tolerance NaN", "Tolerance must be positive",
     [&]() { integrator->SetTolerance(std::numeric_limits<double>::quiet_NaN()); });
   expectError("negative step", "MinStep must be positive", [&]() { integrator->SetMinStep(-0.1); });
-  expectError("h_min > h_max", "MinStep (3) exceeds MaxStep (2)", [&]() { integrator->SetMinStep(3.0); });
-  expectError("h0 outside [h_min, h_max]", "InitialStep (5) lies outside", [&]() { integrator->SetInitialStep(5.0); });
-  expectError("output size 0", "image must be at least 1 x 1", [&]() { integrator->SetOutputSize(0, 16); });
+  expectError(
+    "h_min > h_max", "MinStep (3) exceeds MaxStep (2)", [&]() { integrator->SetMinStep(3.0); });
+  expectError("h0 outside [h_min, h_max]", "InitialStep (5) lies outside",
+    [&]() { integrator->SetInitialStep(5.0); });
+  expectError(
+    "output size 0", "image must be at least 1 x 1", [&]() { integrator->SetOutputSize(0, 16); });
   expectError("no camera", "No camera", [&]() { integrator->SetCamera(nullptr); });
 
   // Per ray: a zero direction is an error (-1), a ray that misses is zeros, not an error.
@@ -142,7 +151,8 @@ int TestIntegratorBadInput(int, char*[])
   Report(missed == 0 && !observer->GetError() && rgba[3] == 0.0, "a ray that misses: 0, no error");
   const double toward[3] = { 1.0, 0.01, 0.02 };
   const int hit = integrator->IntegrateRay(origin, toward, rgba);
-  Report(hit > 0 && rgba[3] > 0.0 && !observer->GetError(), "then a ray through the volume integrates");
+  Report(
+    hit > 0 && rgba[3] > 0.0 && !observer->GetError(), "then a ray through the volume integrates");
 
   // Degenerate data renders: a single slice, and NaN / Inf scalars (transparent).
   vtkNew<vtkImageData> slice;
@@ -168,7 +178,8 @@ int TestIntegratorBadInput(int, char*[])
   vtkDataArray* s = holes->GetPointData()->GetScalars();
   for (vtkIdType i = 0; i < s->GetNumberOfTuples(); i += 7)
   {
-    s->SetTuple1(i, (i % 2) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity());
+    s->SetTuple1(i,
+      (i % 2) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity());
   }
   makeValid();
   integrator->SetInputData(holes);
@@ -188,7 +199,8 @@ int TestIntegratorBadInput(int, char*[])
       }
     }
     Report(!observer->GetError() && finite,
-      std::string("NaN and Inf scalars: finite output, ") + integrator->GetIntegrationMethodAsString());
+      std::string("NaN and Inf scalars: finite output, ") +
+        integrator->GetIntegrationMethodAsString());
   }
   integrator->SetIntegrationMethodToCoupled();
 

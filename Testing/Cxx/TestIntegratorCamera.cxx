@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Pixel centres are the renderer's: a small blob seen by vtkAdaptiveVolumeIntegrator and by
 // VTK's GPU ray caster in the same (non-square) view lands on the same spot, to a fraction
 // of a pixel, in a parallel and in a perspective projection.
@@ -117,7 +119,8 @@ int TestIntegratorCamera(int, char*[])
     integrator->Modified();
     integrator->Update();
     double rendered[2], integrated[2];
-    const bool both = Centroid(grab->GetOutput(), rendered) && Centroid(integrator->GetOutput(), integrated);
+    const bool both =
+      Centroid(grab->GetOutput(), rendered) && Centroid(integrator->GetOutput(), integrated);
     const double shift = std::hypot(rendered[0] - integrated[0], rendered[1] - integrated[1]);
     const bool ok = both && shift < AllowedShift;
     std::printf("%s %s: centroid rendered (%.3f, %.3f), integrated (%.3f, %.3f), shift %.3f px "

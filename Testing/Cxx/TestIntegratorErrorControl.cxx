@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Error control on Marschner-Lobb 64^3 (fM = 6, alpha = 0.25), 128^2 oblique parallel view,
 // smooth and spike transfer functions: under the budget control, coupled and decoupled stay
 // within epsilon of the reference on at least 99.9% of rays in every channel, for epsilon in
@@ -24,8 +26,8 @@ namespace
 {
 constexpr double RequiredFraction = 0.999;
 const double Tolerances[3] = { 0.01, 0.005, 0.001 };
-const double RiemannSteps[] = { 4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05,
-  0.025, 0.01, 0.005 };
+const double RiemannSteps[] = { 4.0, 3.0, 2.0, 1.5, 1.0, 0.75, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.025,
+  0.01, 0.005 };
 // The paper's finest step: on the spike it keeps no epsilon, where the budget control does.
 constexpr double PaperFinestStep = 0.1;
 
@@ -117,7 +119,8 @@ int TestIntegratorErrorControl(int, char*[])
     for (int control : { vtkAdaptiveVolumeIntegrator::BUDGET, vtkAdaptiveVolumeIntegrator::PAPER })
     {
       integrator->SetErrorControl(control);
-      for (int method : { vtkAdaptiveVolumeIntegrator::COUPLED, vtkAdaptiveVolumeIntegrator::DECOUPLED })
+      for (int method :
+        { vtkAdaptiveVolumeIntegrator::COUPLED, vtkAdaptiveVolumeIntegrator::DECOUPLED })
       {
         integrator->SetIntegrationMethod(method);
         for (int k = 0; k < 3; ++k)
@@ -148,7 +151,8 @@ int TestIntegratorErrorControl(int, char*[])
               (riemannStep[k] >= PaperFinestStep && riemannStep[k] > 0.0)))
           {
             std::printf("FAILED: no cheaper than the Riemann step of the same accuracy, or "
-                        "Riemann h = %g keeps it\n", PaperFinestStep);
+                        "Riemann h = %g keeps it\n",
+              PaperFinestStep);
             ++failures;
           }
         }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The budget control keeps epsilon whatever the scalar type (uint8, int16, float, double),
 // each against the reference on the same data.
 #include "vtkAdaptiveVolumeImageComparison.h"
@@ -29,8 +31,9 @@ int TestIntegratorScalarTypes(int, char*[])
     const char* Name;
     double Max; // the source maps [0, 1] onto [0, Max]
   };
-  for (const Type& type : { Type{ VTK_UNSIGNED_CHAR, "uint8", 255.0 }, Type{ VTK_SHORT, "int16", 32767.0 },
-         Type{ VTK_FLOAT, "float", 1.0 }, Type{ VTK_DOUBLE, "double", 1.0 } })
+  for (const Type& type :
+    { Type{ VTK_UNSIGNED_CHAR, "uint8", 255.0 }, Type{ VTK_SHORT, "int16", 32767.0 },
+      Type{ VTK_FLOAT, "float", 1.0 }, Type{ VTK_DOUBLE, "double", 1.0 } })
   {
     vtkNew<vtkMarschnerLobbSource> source;
     source->SetSize(32);
@@ -47,7 +50,8 @@ int TestIntegratorScalarTypes(int, char*[])
     integrator->Update();
     vtkNew<vtkImageData> reference;
     reference->DeepCopy(integrator->GetOutput());
-    for (int method : { vtkAdaptiveVolumeIntegrator::COUPLED, vtkAdaptiveVolumeIntegrator::DECOUPLED })
+    for (int method :
+      { vtkAdaptiveVolumeIntegrator::COUPLED, vtkAdaptiveVolumeIntegrator::DECOUPLED })
     {
       integrator->SetIntegrationMethod(method);
       integrator->Update();

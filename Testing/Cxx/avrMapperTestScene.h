@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What the GPU mapper's tests share: the datasets, a window with one mapper in it, the float
 // image of the window and the CPU reference image of the same view, and their comparison.
 #ifndef avrMapperTestScene_h
@@ -222,9 +224,11 @@ inline double Agreement(const std::string& label, vtkImageData* image, vtkImageD
   double worst = 1.0;
   std::printf("  %-44s within eps + %.4g: R %6.2f%%  G %6.2f%%  B %6.2f%%  A %6.2f%%   max %.4f\n",
     label.c_str(), floor, 100.0 * (1.0 - comparison->GetFractionAbove(0)),
-    100.0 * (1.0 - comparison->GetFractionAbove(1)), 100.0 * (1.0 - comparison->GetFractionAbove(2)),
-    100.0 * (1.0 - comparison->GetFractionAbove(3)), std::max(std::max(comparison->GetMaxError(0),
-      comparison->GetMaxError(1)), std::max(comparison->GetMaxError(2), comparison->GetMaxError(3))));
+    100.0 * (1.0 - comparison->GetFractionAbove(1)),
+    100.0 * (1.0 - comparison->GetFractionAbove(2)),
+    100.0 * (1.0 - comparison->GetFractionAbove(3)),
+    std::max(std::max(comparison->GetMaxError(0), comparison->GetMaxError(1)),
+      std::max(comparison->GetMaxError(2), comparison->GetMaxError(3))));
   for (int c = 0; c < 4; ++c)
   {
     worst = std::min(worst, 1.0 - comparison->GetFractionAbove(c));

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # find_package(AdaptiveVolume) from a downstream project, against an installed copy.
 add_test(NAME AdaptiveVolumeInstall-FindPackage
   COMMAND "${CMAKE_COMMAND}"

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the module into a scratch prefix, then configures, builds and runs the downstream
 # examples Examples/Cxx/IntegrateImage (CPU path) and Examples/Cxx/RenderVolume (GPU mapper,
 # needs DISPLAY) against it with find_package(AdaptiveVolume).

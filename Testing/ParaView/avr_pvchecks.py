@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The plugin in pvbatch (one rank): the representation offered for image data only, drawn by
 the project's mapper, its defaults the mapper's own, a uniform changed without a shader
 rebuild, and the inputs the integrator does not model drawn by the stock ray caster with the

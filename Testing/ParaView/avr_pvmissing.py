@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A pvserver without the plugin, a pvpython client with it: "Adaptive Volume" is not offered
 (ParaView lists the server's representations) and asking for it leaves the data shown as it
 was, with no crash on either side. Run as: pvpython avr_pvmissing.py PLUGIN PORT"""

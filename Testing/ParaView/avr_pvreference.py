@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Debian-VTK side of the ParaView tests (Module/run-python.sh runs it):
 
     prepare DIR [PIXELS]  writes DIR/volume.vti (the scene's volume), DIR/cells.vti and

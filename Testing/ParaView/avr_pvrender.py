@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ParaView's side of the ParaView tests: renders the scene (avr_pvscene) shown as "Adaptive
 Volume" and saves one 8-bit screenshot per tolerance. Run by pvbatch (one rank or several under
 MPI) or by pvpython connected to a pvserver:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The scene of the ParaView tests, read by ParaView's Python (pvbatch, pvpython) and by
 Debian's (the CPU reference): plain numbers only.
 

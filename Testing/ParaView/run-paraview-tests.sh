@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin's tests, on an X server of their own (Debian's ParaView renders through X
 # only): sets up and builds the VTK module and the plugin if needed, then
 #   - the CPU reference of the scene (avr_pvreference.py, on Debian's VTK);

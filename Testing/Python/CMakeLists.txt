@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests run with Debian's interpreter (the one that owns python3-vtk9) and find the
 # wrapped package in the build tree. Each gets the baseline and temporary directories.
 foreach (test IN ITEMS TestAdaptiveVolumeMapper TestBricks TestIntegratorAPI)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkAdaptiveVolumeMapper from Python, one script for either variant of the package: the
 compiled module on Debian's VTK (under Xvfb) and the Python class on VTK from PyPI (OSMesa,
 no X server).

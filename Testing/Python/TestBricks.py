@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A volume drawn as two bricks composited in depth order, as each rank of a distributed render
 (ParaView under MPI) draws its own and IceT composites them, keeps the tolerance of the whole.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python API of vtkAdaptiveVolumeIntegrator, from Debian's /usr/bin/python3.
 
 Checks the names other code calls (methods, settings, IntegrateRay with a list, the image

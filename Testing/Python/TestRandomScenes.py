@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Random scenes through both paths against the CPU reference, for either variant of the package.
 
 Each scene is drawn from its own seed (scene k of seed S is always the same): a grid of 2-20

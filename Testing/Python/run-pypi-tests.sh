@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python package on VTK from PyPI, rendering through OSMesa with no X server. For each VTK
 # version in AVR_PYPI_VTK_VERSIONS: vtk and numpy installed once per machine (a venv in
 # AVR_PYPI_VENVS, ~110-140 MB each), a fresh venv per run that sees them through a .pth file,

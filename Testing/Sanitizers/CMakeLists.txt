@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free core and its unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, a
 # project of its own (VTK is built without them): Testing/run-tests.sh configures it into
 # build/sanitizers and runs its tests.

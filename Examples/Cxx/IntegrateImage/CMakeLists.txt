@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # A downstream project: find the installed module with find_package and use it in a pipeline.
 cmake_minimum_required(VERSION 3.16)
 project(IntegrateImage LANGUAGES C CXX)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders Marschner-Lobb with the CPU integrator in an ordinary VTK pipeline and writes the
 // image as a PNG: source -> vtkAdaptiveVolumeIntegrator -> colour over black -> vtkPNGWriter.
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # A downstream project: vtkAdaptiveVolumeMapper in place of vtkGPUVolumeRayCastMapper.
 cmake_minimum_required(VERSION 3.16)
 project(RenderVolume LANGUAGES C CXX)
