@@ -5,6 +5,7 @@
 # (Marschner-Lobb 64^3) with the GPU mapper beside the CPU reference (on an X server of its
 # own: Xvfb, Mesa llvmpipe); images and montage go to demo-output/.
 set -euo pipefail
+avr_targets=AdaptiveVolumeDemo # only what it runs, not the test suite
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
 source "$avr_root/Module/xvfb.sh"
 "$avr_build/bin/AdaptiveVolumeDemo" --out "${1:-$avr_root/demo-output}"

@@ -2,7 +2,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs what the build needs (Debian packages; nothing when all are there), then configures
-# (once) and builds (incrementally) into $AVR_BUILD_DIR (default: build/ in the checkout).
+# (once) and builds (incrementally) into $AVR_BUILD_DIR (default: build/ in the checkout): the
+# targets named in avr_targets if the sourcing script sets it, else everything.
 # Sourced by Examples/run-demo.sh and Testing/run-tests.sh.
 set -euo pipefail
 
@@ -34,4 +35,4 @@ if [ ! -f "$avr_build/CMakeCache.txt" ]; then
   cmake -S "$avr_root" -B "$avr_build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 fi
-cmake --build "$avr_build" -- -j2
+cmake --build "$avr_build" -- -j2 ${avr_targets:-}
