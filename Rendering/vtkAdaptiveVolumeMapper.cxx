@@ -36,7 +36,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
-#include <vector>
 
 vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
@@ -63,7 +62,6 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   vtkWeakPointer<vtkVolume> ShaderVolume; // the volume our GLSL is installed on
   std::string ShaderDefines;              // the switches of what is installed there
   std::string CustomDeclarations;         // and the other custom uniforms declared there
-  std::vector<std::string> UniformNames;  // ours among its custom uniforms
   std::string ToleranceWarning;           // the last one given (once per tolerance)
   std::string PrecisionWarning;           // likewise, once per input
   vtkSmartPointer<vtkImageData> Slab;     // a single-slice input made two points thick
@@ -251,14 +249,18 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
     {
       shaderProperty->ClearFragmentShaderReplacement(tag, true);
     }
-    for (const std::string& name : in.UniformNames)
+    vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+    for (int i = uniforms->GetNumberOfUniforms() - 1; i >= 0; --i)
     {
-      shaderProperty->GetFragmentCustomUniforms()->RemoveUniform(name.c_str());
+      const std::string name = uniforms->GetNthUniformName(i);
+      if (avr::IsShaderUniform(name))
+      {
+        uniforms->RemoveUniform(name.c_str());
+      }
     }
     in.ShaderVolume = nullptr;
     in.ShaderDefines.clear();
     in.CustomDeclarations.clear();
-    in.UniformNames.clear();
   }
 }
 
@@ -436,7 +438,6 @@ void vtkAdaptiveVolumeMapper::SetUniforms(vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
-  in.UniformNames.clear();
   for (const avr::ShaderUniform& u :
     avr::ShaderUniforms(avrvtk::ReadSettings<false>(this, in.Tables.VoxelSize), in.Tables, in.View,
       in.Blocks->GetTextureUnit(), in.Transfer->GetTextureUnit()))
@@ -457,7 +458,6 @@ void vtkAdaptiveVolumeMapper::SetUniforms(vtkVolume* vol)
       default:
         uniforms->SetUniform1fv(u.Name.c_str(), static_cast<int>(u.Values.size()), v);
     }
-    in.UniformNames.push_back(u.Name);
   }
 }
 

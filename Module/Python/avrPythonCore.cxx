@@ -555,6 +555,8 @@ PYBIND11_MODULE(_core, m)
     "(avr::ShaderFallbackReason).");
   m.def("shader_fallback_warning", &avr::ShaderFallbackWarning, py::arg("reason"),
     "The warning a mapper gives when it falls back to the stock ray caster.");
+  m.def("is_shader_uniform", &avr::IsShaderUniform, py::arg("name"),
+    "Whether a custom uniform of the shader property is one of the GLSL's own.");
   m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations, py::arg("vtk_declarations"),
     "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");
 

@@ -85,7 +85,6 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         self._textures_window = None
         self._textures_active = False
         self._installed = None  # (volume id, declarations) of what is on the shader property
-        self._uniform_names = set()  # ours among its custom uniforms
         self._sources = _shader_sources()
         # The shader's table correction is undone by tau: the distance must stay fixed.
         self.AutoAdjustSampleDistancesOff()
@@ -224,9 +223,11 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             shader = volume.GetShaderProperty()
             for tag in REQUIRED_TAGS:
                 shader.ClearFragmentShaderReplacement(tag, True)
-            for name in self._uniform_names:
-                shader.GetFragmentCustomUniforms().RemoveUniform(name)
-            self._uniform_names = set()
+            uniforms = shader.GetFragmentCustomUniforms()
+            for name in [uniforms.GetNthUniformName(i)
+                         for i in range(uniforms.GetNumberOfUniforms())]:
+                if _core.is_shader_uniform(name):
+                    uniforms.RemoveUniform(name)
             self._installed = None
 
     def _renderer(self, volume):
@@ -307,7 +308,6 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                 getattr(uniforms, "SetUniform%df" % len(values))(name, values)
             else:
                 uniforms.SetUniform1fv(name, len(values), values)
-            self._uniform_names.add(name)
 
     def _render_start(self):
         volume = self._volume.Get() if self._volume else None

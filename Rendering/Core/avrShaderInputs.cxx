@@ -269,15 +269,21 @@ std::vector<ShaderUniform> ShaderUniforms(
 }
 
 //------------------------------------------------------------------------------
+bool IsShaderUniform(const std::string& name)
+{
+  return name.compare(0, 4, "avr_") == 0;
+}
+
+//------------------------------------------------------------------------------
 std::string ShaderCustomDeclarations(const std::string& vtkDeclarations)
 {
-  // VTK writes one "uniform TYPE NAME;" (NAME[N] for arrays) a line; all of ours are avr_.
+  // VTK writes one "uniform TYPE NAME;" (NAME[N] for arrays) a line.
   std::istringstream lines(vtkDeclarations);
   std::string line, kept = "// custom uniforms but the integrator's (declared with its GLSL)\n";
   while (std::getline(lines, line))
   {
     const std::size_t name = line.find_last_of(' ');
-    if (line.compare(name == std::string::npos ? 0 : name + 1, 4, "avr_") != 0)
+    if (!IsShaderUniform(line.substr(name == std::string::npos ? 0 : name + 1)))
     {
       kept += line + "\n";
     }

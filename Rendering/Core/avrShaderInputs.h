@@ -166,6 +166,10 @@ struct ShaderUniform
 std::vector<ShaderUniform> ShaderUniforms(const Settings& settings, const ShaderTables& tables,
   const ShaderView& view, int blockUnit, int transferUnit);
 
+/// Whether \p name is one of the GLSL's uniforms (theirs all begin avr_): what a mapper removes
+/// from the shader property when it falls back, and what VTK does not declare.
+bool IsShaderUniform(const std::string& name);
+
 /// What replaces VTK's //VTK::CustomUniforms::Dec: VTK's declarations of the shader property's
 /// custom uniforms (vtkOpenGLUniforms::GetDeclarations), less ours, which the GLSL declares
 /// itself (VTK would declare a sampler as an int).

@@ -292,6 +292,10 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         self.mapper.SetBlendModeToMaximumIntensity()
         self.window.Render()
         self.assertEqual(self.mapper.GetFallbackReason(), "a blend mode other than composite")
+        # The stock ray caster's shader gets none of the integrator's uniforms.
+        uniforms = self.volume.GetShaderProperty().GetFragmentCustomUniforms()
+        names = [uniforms.GetNthUniformName(i) for i in range(uniforms.GetNumberOfUniforms())]
+        self.assertFalse([name for name in names if name.startswith("avr_")], names)
         self.mapper.SetBlendModeToComposite()
         self.window.Render()
         self.assertEqual(self.mapper.GetFallbackReason(), "")
