@@ -23,20 +23,6 @@ inline bool IsBox(const double b[6])
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
 }
 
-/// A setting's value as the VTK classes' accessors take it (an enumeration as its int).
-template<class V>
-auto ToVtk(V v)
-{
-  if constexpr (std::is_enum_v<V>)
-  {
-    return static_cast<int>(v);
-  }
-  else
-  {
-    return v;
-  }
-}
-
 // Below, Cpu says whether the class has the CPU path's settings too (AVR_CPU_SETTINGS).
 
 /// The core's defaults (lengths in voxel units, which the core's defaults are).
@@ -44,7 +30,7 @@ template<bool Cpu, class T>
 void SetDefaults(T* self)
 {
   const avr::Settings defaults;
-#define AVR_SET_DEFAULT(name, member, kind) self->Set##name(ToVtk(defaults.member));
+#define AVR_SET_DEFAULT(name, member, kind) self->Set##name(avr::AccessorValue(defaults.member));
   AVR_SETTINGS(AVR_SET_DEFAULT)
   if constexpr (Cpu)
   {

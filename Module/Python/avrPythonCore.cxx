@@ -147,19 +147,6 @@ V SettingValue(const std::string& name, const py::handle& value)
   }
 }
 
-template<class V>
-py::object ToPython(V v)
-{
-  if constexpr (std::is_enum_v<V>)
-  {
-    return py::cast(static_cast<int>(v));
-  }
-  else
-  {
-    return py::cast(v);
-  }
-}
-
 // The settings by their VTK names (avr's table, AVR_SETTINGS), from a dictionary in voxel
 // units, as the VTK classes take them, to the core's world lengths; a name the VTK classes do
 // not have is refused.
@@ -193,7 +180,7 @@ py::dict Defaults()
 {
   const avr::Settings s;
   py::dict d;
-#define AVR_WRITE(setting, member, kind) d[#setting] = ToPython(s.member);
+#define AVR_WRITE(setting, member, kind) d[#setting] = avr::AccessorValue(s.member);
   AVR_SETTINGS(AVR_WRITE)
   AVR_CPU_SETTINGS(AVR_WRITE)
 #undef AVR_WRITE

@@ -10,6 +10,7 @@
 #include "avrModel.h"
 
 #include <string>
+#include <type_traits>
 
 namespace avr
 {
@@ -94,6 +95,21 @@ inline constexpr SettingInfo SettingTable[] = { AVR_SETTINGS(AVR_SETTING_INFO)
     AVR_CPU_SETTINGS(AVR_CPU_SETTING_INFO) };
 #undef AVR_SETTING_INFO
 #undef AVR_CPU_SETTING_INFO
+
+/// A setting's value as the VTK classes' accessors and the Python dictionaries hold it: an
+/// enumeration as its int, anything else as it is.
+template<class V>
+constexpr auto AccessorValue(V v)
+{
+  if constexpr (std::is_enum_v<V>)
+  {
+    return static_cast<int>(v);
+  }
+  else
+  {
+    return v;
+  }
+}
 
 /// The last value of each enumeration (the first is 0), and the names the VTK classes print
 /// and return.
