@@ -1,16 +1,9 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
-project(AdaptiveVolume VERSION 0.1.0 LANGUAGES C CXX)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
-
-include(GNUInstallDirs)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+include("${CMAKE_CURRENT_SOURCE_DIR}/Module/AdaptiveVolumeVersion.cmake")
+project(AdaptiveVolume VERSION ${AdaptiveVolume_RELEASE} LANGUAGES C CXX)
+include("${CMAKE_CURRENT_SOURCE_DIR}/Module/AdaptiveVolumeDefaults.cmake")
 # VTK modules are shared libraries here, so that the Python wrapping can load them.
 set(BUILD_SHARED_LIBS ON)
 include(CTest)
@@ -25,6 +18,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonSystem
   IOImage
   RenderingCore
+  RenderingFreeType
   RenderingOpenGL2
   RenderingVolume
   RenderingVolumeOpenGL2
@@ -44,6 +38,16 @@ if (BUILD_TESTING)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 endif ()
 
+# The data the head tests and the benchmark's head scenes read: Debian's mricron-data (which
+# Module/setup.sh installs). Tests that need it are skipped with a message where it is absent;
+# Module/setup.sh exports it to the scripts as the environment variable of the same name.
+find_path(AdaptiveVolume_MRI_DIR ch2.nii.gz
+  PATHS /usr/share/mricron/templates
+  DOC "Folder holding the MRI templates ch2.nii.gz and ch2better.nii.gz")
+
+# The VTK-free numerical core, a library of its own that the VTK modules link.
+add_subdirectory(Core)
+
 vtk_module_find_modules(module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering"
   "${CMAKE_CURRENT_SOURCE_DIR}/Data")
@@ -56,14 +60,12 @@ vtk_module_scan(
 # Where the Python package goes (the Python tests, added by vtk_module_build, need it).
 vtk_module_python_default_destination(python_destination)
 
-# The tests live in the top-level Testing/, which is ../Testing seen from Rendering/ (and
-# does not exist seen from Data/Generators/, so it is added once).
+# Each module's tests are in its own Testing/ folder.
 vtk_module_build(
   MODULES             ${modules}
   PACKAGE             AdaptiveVolume
   INSTALL_EXPORT      AdaptiveVolume
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/AdaptiveVolume"
-  TEST_DIRECTORY_NAME "../Testing"
   TEST_DATA_TARGET    AdaptiveVolumeTestData
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
@@ -78,11 +80,15 @@ vtk_module_wrap_python(
   INSTALL_EXPORT      AdaptiveVolumePython
   BUILD_STATIC        OFF)
 
-# Packaging: the Python package's __init__ and the find_package(AdaptiveVolume) files.
+# The Python package's files beside the wrapped modules, and the find_package files.
+add_subdirectory(Python)
 add_subdirectory(Module)
 
 add_subdirectory(Examples)
 
 if (BUILD_TESTING)
+  # The core's unit tests, and the tests of the whole: installing, the benchmark's quick mode.
+  add_subdirectory(Core/Testing)
+  add_subdirectory(Testing)
   ExternalData_Add_Target(AdaptiveVolumeTestData)
 endif ()

@@ -10,7 +10,9 @@ target_link_libraries(AdaptiveVolumeDemo PRIVATE
   VTK::CommonSystem
   VTK::IOImage
   VTK::RenderingCore
+  VTK::RenderingFreeType
   VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
+# FreeType draws the picture's labels.
 vtk_module_autoinit(TARGETS AdaptiveVolumeDemo
-  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+  MODULES VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

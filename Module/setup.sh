@@ -36,3 +36,7 @@ if [ ! -f "$avr_build/CMakeCache.txt" ]; then
     -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 fi
 cmake --build "$avr_build" -- -j2 ${avr_targets:-}
+# What the configure step found on the machine, for the scripts that run outside CTest (which
+# passes it to its tests itself): the MRI heads' folder, empty where there is none.
+AdaptiveVolume_MRI_DIR=$(sed -n 's/^AdaptiveVolume_MRI_DIR:PATH=//p' "$avr_build/CMakeCache.txt")
+export AdaptiveVolume_MRI_DIR=${AdaptiveVolume_MRI_DIR%%*-NOTFOUND}

@@ -4,26 +4,21 @@
 # module built against another VTK cannot load into ParaView), static and position-independent,
 # and linked into the plugin with the representation that draws with it.
 cmake_minimum_required(VERSION 3.16)
-project(AdaptiveVolumeParaView VERSION 0.1.0 LANGUAGES C CXX)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
+include("${CMAKE_CURRENT_SOURCE_DIR}/../Module/AdaptiveVolumeVersion.cmake")
+project(AdaptiveVolumeParaView VERSION ${AdaptiveVolume_RELEASE} LANGUAGES C CXX)
+include("${CMAKE_CURRENT_SOURCE_DIR}/../Module/AdaptiveVolumeDefaults.cmake")
 
 # ParaView's exported targets name its Python modules: Python first.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 find_package(ParaView REQUIRED COMPONENTS RemotingViews)
 find_package(glm REQUIRED)
 
-include(GNUInstallDirs)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 set(BUILD_SHARED_LIBS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(../Core core)
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering/vtk.module"
   REQUEST_MODULES   AdaptiveVolume::Rendering

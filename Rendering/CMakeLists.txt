@@ -1,8 +1,5 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
-# The VTK-free numerical core, built once and shared by the module and its unit test.
-add_subdirectory(Core)
-
 set(classes
   vtkAdaptiveVolumeFloatCapture
   vtkAdaptiveVolumeImageComparison
@@ -16,16 +13,10 @@ set(private_headers
   vtkAdaptiveVolumeSettings.h)
 
 # The mapper's GLSL, and the constants it shares with the core, as C strings.
-set(shader_files
-  Shaders/avrBudget.glsl
-  Shaders/avrModel.glsl
-  Shaders/avrPaper.glsl
-  Shaders/avrRayCast.glsl
-  Shaders/avrRiemann.glsl
-  Core/avrConstants.h)
+include(Shaders/avrShaderFiles.cmake)
 set(shader_sources)
 set(shader_headers)
-foreach (file IN LISTS shader_files)
+foreach (file IN LISTS avr_shader_files)
   get_filename_component(name "${file}" NAME_WE)
   vtk_encode_string(
     INPUT         "${file}"
@@ -40,5 +31,6 @@ vtk_module_add_module(AdaptiveVolume::Rendering
   CLASSES ${classes}
   SOURCES ${private_sources} ${shader_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers})
+# The core (Core/, added by the project that builds this module) is compiled into the library.
 vtk_module_link(AdaptiveVolume::Rendering
   PRIVATE AdaptiveVolumeCore)

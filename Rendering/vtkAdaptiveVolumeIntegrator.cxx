@@ -150,7 +150,7 @@ bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
 {
   if (!input)
   {
-    vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
+    vtkErrorMacro(<< avr::NoInputMessage);
     return false;
   }
   if (!this->VolumeProperty)
@@ -161,7 +161,7 @@ bool vtkAdaptiveVolumeIntegrator::PrepareScene(vtkImageData* input)
   const std::string settingsError = avr::Validate(MakeSettings(this, 1.0));
   if (!settingsError.empty())
   {
-    vtkErrorMacro(<< "Invalid settings: " << settingsError);
+    vtkErrorMacro(<< settingsError);
     return false;
   }
 

@@ -291,7 +291,7 @@ void vtkAdaptiveVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
   if (!this->GetInput())
   {
-    vtkErrorMacro(<< "No input image data: call SetInputData() or SetInputConnection().");
+    vtkErrorMacro(<< avr::NoInputMessage);
     return;
   }
   // VTK's ray caster draws no box for an axis with one point: such an input is drawn as the
@@ -382,7 +382,7 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   const std::string invalid = avr::Validate(avrvtk::ReadSettings<false>(this, 1.0));
   if (!invalid.empty())
   {
-    vtkErrorMacro(<< "Invalid settings: " << invalid);
+    vtkErrorMacro(<< invalid);
     return;
   }
   const std::string clamped = avr::ShaderToleranceWarning(this->Tolerance);

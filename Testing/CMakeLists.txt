@@ -1,7 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
+# Tests of the project as a whole, not of one module: find_package from a downstream project,
+# and the benchmark's quick mode.
 add_subdirectory(Benchmarks)
-add_subdirectory(Core)
-add_subdirectory(Cxx)
 add_subdirectory(Install)
-add_subdirectory(Python)

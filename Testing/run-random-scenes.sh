@@ -7,4 +7,4 @@
 #   bash Testing/run-random-scenes.sh [--scenes N] [--seed S] [--pixels P] [--no-gl]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bash "$root/Module/run-python.sh" "$root/Testing/Python/TestRandomScenes.py" --scenes 1000 "$@"
+bash "$root/Module/run-python.sh" "$root/Rendering/Testing/Python/TestRandomScenes.py" --scenes 1000 "$@"

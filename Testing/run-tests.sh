@@ -4,9 +4,9 @@
 # The README's test command: set up and build if needed, check the C++ style (.clang-format),
 # then run the whole suite with CTest
 # (rendering tests get an X server of their own: Xvfb, Mesa llvmpipe, stopped at the end), the
-# core's unit tests under the sanitizers (Testing/Sanitizers), the Python package's tests on
-# VTK from PyPI through OSMesa (Testing/Python/run-pypi-tests.sh), then the ParaView plugin's
-# (Testing/ParaView/run-paraview-tests.sh: pvbatch on 1 and 2 ranks, pvserver and pvpython).
+# core's unit tests under the sanitizers (Core/Testing/Sanitizers), the Python package's tests on
+# VTK from PyPI through OSMesa (Python/Testing/run-pypi-tests.sh), then the ParaView plugin's
+# (ParaView/Testing/run-paraview-tests.sh: pvbatch on 1 and 2 ranks, pvserver and pvpython).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../Module/setup.sh"
 source "$avr_root/Module/xvfb.sh"
@@ -16,8 +16,8 @@ source "$avr_root/Module/xvfb.sh"
 # The core's unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
 avr_sanitized="$avr_build/sanitizers"
 [ -f "$avr_sanitized/CMakeCache.txt" ] ||
-  cmake -S "$avr_root/Testing/Sanitizers" -B "$avr_sanitized" -G Ninja >/dev/null
+  cmake -S "$avr_root/Core/Testing/Sanitizers" -B "$avr_sanitized" -G Ninja >/dev/null
 cmake --build "$avr_sanitized" -- -j2
 (cd "$avr_sanitized" && ctest --output-on-failure)
-bash "$avr_root/Testing/Python/run-pypi-tests.sh"
-bash "$avr_root/Testing/ParaView/run-paraview-tests.sh"
+bash "$avr_root/Python/Testing/run-pypi-tests.sh"
+bash "$avr_root/ParaView/Testing/run-paraview-tests.sh"

@@ -22,6 +22,8 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTextProperty.h"
+#include "vtkTextRenderer.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
@@ -41,6 +43,17 @@ namespace
 constexpr double DemoTolerance = 0.005;
 constexpr double DemoRiemannStep = 0.5;
 constexpr int TimedFrames = 3; // the median of these, after one untimed frame
+
+// The montage's layout, in pixels: a title band above the panels, a band left of each row for
+// its name, a band below for the error scale; labels at this font size.
+constexpr int TitleBand = 48;
+constexpr int RowBand = 30;
+constexpr int ScaleBand = 56;
+constexpr int FontSize = 15;
+constexpr int TextDpi = 72; // font sizes are in points: one pixel each at 72 dpi
+// The error maps: grey up to the tolerance (this level of grey at it), red above.
+constexpr int ErrorGreyAtTolerance = 200;
+constexpr unsigned char ErrorRed[3] = { 255, 40, 30 };
 
 struct Run
 {
@@ -81,6 +94,15 @@ Run Render(
   return run;
 }
 
+// printf into a string, for the labels.
+template<typename... Values>
+std::string Format(const char* format, Values... values)
+{
+  char text[128];
+  std::snprintf(text, sizeof(text), format, values...);
+  return text;
+}
+
 // The OpenGL renderer string (e.g. llvmpipe), from the window's capabilities report.
 std::string RendererName(vtkRenderWindow* window)
 {
@@ -110,6 +132,17 @@ void ToRGB(vtkImageData* image, int width, int height, std::vector<unsigned char
   }
 }
 
+// An error in units of the tolerance as the error maps show it.
+void ErrorColour(double v, unsigned char* rgb)
+{
+  const unsigned char grey =
+    static_cast<unsigned char>(std::lround(ErrorGreyAtTolerance * std::min(v, 1.0)));
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = v > 1.0 ? ErrorRed[c] : grey;
+  }
+}
+
 // Largest channel error in units of the tolerance: grey up to the tolerance, red beyond it.
 void ToErrorMap(vtkImageData* image, vtkImageData* reference, int width, int height,
   std::vector<unsigned char>& rgb)
@@ -124,12 +157,7 @@ void ToErrorMap(vtkImageData* image, vtkImageData* reference, int width, int hei
     {
       e = std::max(e, std::abs(x->GetComponent(i, c) - y->GetComponent(i, c)));
     }
-    const double v = e / DemoTolerance;
-    const unsigned char grey = static_cast<unsigned char>(std::lround(200.0 * std::min(v, 1.0)));
-    const bool over = v > 1.0;
-    rgb[3 * i + 0] = over ? 255 : grey;
-    rgb[3 * i + 1] = over ? 40 : grey;
-    rgb[3 * i + 2] = over ? 30 : grey;
+    ErrorColour(e / DemoTolerance, &rgb[3 * i]);
   }
 }
 
@@ -147,6 +175,74 @@ void WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, in
   writer->SetInputData(image);
   writer->Write();
 }
+// The montage: RGB in VTK's image order (row 0 at the bottom), placed from the top-left.
+struct Canvas
+{
+  int Width;
+  int Height;
+  std::vector<unsigned char> RGB;
+
+  Canvas(int width, int height)
+    : Width(width)
+    , Height(height)
+    , RGB(static_cast<size_t>(3) * width * height, 0)
+  {}
+
+  unsigned char* At(int x, int yFromTop)
+  {
+    return &RGB[3 * (static_cast<size_t>(Height - 1 - yFromTop) * Width + x)];
+  }
+
+  // A tile in VTK's image order with its top-left corner at (x, yFromTop).
+  void Paste(const std::vector<unsigned char>& tile, int width, int height, int x, int yFromTop)
+  {
+    for (int j = 0; j < height; ++j)
+    {
+      std::copy_n(
+        &tile[static_cast<size_t>(3) * (height - 1 - j) * width], 3 * width, At(x, yFromTop + j));
+    }
+  }
+
+  // White text centred on (x, yFromTop), turned by the angle (degrees, counter-clockwise).
+  void Text(const std::string& text, int x, int yFromTop, double angle = 0.0)
+  {
+    vtkNew<vtkTextProperty> style;
+    style->SetFontSize(FontSize);
+    style->SetColor(1.0, 1.0, 1.0);
+    style->SetOrientation(angle);
+    vtkNew<vtkImageData> image;
+    int size[2];
+    if (!vtkTextRenderer::GetInstance() ||
+      !vtkTextRenderer::GetInstance()->RenderString(style, text, image, size, TextDpi))
+    {
+      return; // labels are a courtesy: the picture is written without them
+    }
+    int extent[6];
+    image->GetExtent(extent);
+    const int x0 = x - size[0] / 2;
+    const int y0 = yFromTop + size[1] / 2; // the text's bottom row, from the top
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const int px = x0 + i;
+        const int py = y0 - j;
+        if (px < 0 || px >= Width || py < 0 || py >= Height)
+        {
+          continue;
+        }
+        const auto* texel =
+          static_cast<unsigned char*>(image->GetScalarPointer(extent[0] + i, extent[2] + j, 0));
+        unsigned char* pixel = At(px, py);
+        for (int c = 0; c < 3; ++c)
+        {
+          pixel[c] =
+            static_cast<unsigned char>((texel[c] * texel[3] + pixel[c] * (255 - texel[3])) / 255);
+        }
+      }
+    }
+  }
+};
 } // namespace
 
 int main(int argc, char* argv[])
@@ -229,7 +325,19 @@ int main(int argc, char* argv[])
   std::printf("|---|---|---|---|---|---|---|\n");
 
   const int panels = 5;
-  std::vector<unsigned char> montage(static_cast<size_t>(3) * panels * size * 2 * size, 0);
+  Canvas montage(RowBand + panels * size, TitleBand + 2 * size + ScaleBand);
+  const std::string eps = "eps = " + Format("%g", DemoTolerance);
+  const std::string columns[panels] = { "CPU reference",
+    "GPU Riemann h = " + Format("%g", DemoRiemannStep), "GPU coupled " + eps, "error of Riemann",
+    "error of coupled" };
+  for (int k = 0; k < panels; ++k)
+  {
+    montage.Text(columns[k], RowBand + k * size + size / 2, TitleBand - FontSize);
+  }
+  montage.Text(Format("Marschner-Lobb %d^3, %d x %d rays; errors: the largest channel's, against "
+                      "the reference",
+                 volume, size, size),
+    montage.Width / 2, FontSize);
   const char* presets[2] = { "MarschnerLobbSmooth", "MarschnerLobbSpike" };
   for (int row = 0; row < 2; ++row)
   {
@@ -270,18 +378,33 @@ int main(int argc, char* argv[])
     ToRGB(coupled.Image, size, size, tiles[2]);
     ToErrorMap(riemann.Image, reference.Image, size, size, tiles[3]);
     ToErrorMap(coupled.Image, reference.Image, size, size, tiles[4]);
-    // The montage's rows run bottom-up in VTK's image order: the first preset goes on top.
-    const int top = 1 - row;
+    const int top = TitleBand + row * size;
     for (int k = 0; k < panels; ++k)
     {
-      for (int j = 0; j < size; ++j)
-      {
-        std::copy_n(&tiles[k][static_cast<size_t>(3) * j * size], 3 * size,
-          &montage[3 * ((static_cast<size_t>(top) * size + j) * panels * size + k * size)]);
-      }
+      montage.Paste(tiles[k], size, size, RowBand + k * size, top);
+    }
+    montage.Text(presets[row], RowBand / 2, top + size / 2, 90.0);
+  }
+  // The error scale under the error maps: 0 to the tolerance in grey, then red.
+  const int scaleLeft = RowBand + 3 * size + size / 4;
+  const int scaleWidth = 3 * size / 2;
+  const int scaleTop = TitleBand + 2 * size + ScaleBand / 6;
+  const int barHeight = ScaleBand / 4;
+  for (int i = 0; i < scaleWidth; ++i)
+  {
+    // The last sixth of the bar stands for everything above the tolerance.
+    const double v = (6.0 / 5.0) * i / (scaleWidth - 1);
+    for (int j = 0; j < barHeight; ++j)
+    {
+      ErrorColour(v, montage.At(scaleLeft + i, scaleTop + j));
     }
   }
-  WritePNG(out + "/demo.png", montage, panels * size, 2 * size);
+  const int labelRow = scaleTop + barHeight + FontSize;
+  montage.Text("0", scaleLeft, labelRow);
+  montage.Text(eps, scaleLeft + 5 * scaleWidth / 6, labelRow);
+  montage.Text("> eps", scaleLeft + scaleWidth + 2 * FontSize, scaleTop + barHeight / 2);
+  montage.Text("error scale", scaleLeft - 3 * FontSize, scaleTop + barHeight / 2);
+  WritePNG(out + "/demo.png", montage.RGB, montage.Width, montage.Height);
   std::printf("\nColumns of %s/demo.png: the CPU reference, the GPU mapper's Riemann h=0.5 and "
               "coupled eps=0.005, then the largest channel error of those two (grey up to eps, "
               "red above).\nTimes: the CPU integrator's Update(), the median of %d window "

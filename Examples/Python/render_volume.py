@@ -6,6 +6,8 @@ VTK from PyPI with the pip package (OSMesa, no X server):
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/render_volume.py head.png
     VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow python Examples/Python/render_volume.py head.png
+
+A second argument names the head's file, if not Debian's mricron-data's.
 """
 import sys
 
@@ -15,7 +17,8 @@ import adaptivevolume
 from adaptivevolume import vtkAdaptiveVolumeMapper
 
 reader = vtk.vtkNIFTIImageReader()
-reader.SetFileName("/usr/share/mricron/templates/ch2.nii.gz")  # Debian's mricron-data
+head = sys.argv[2] if len(sys.argv) > 2 else "/usr/share/mricron/templates/ch2.nii.gz"
+reader.SetFileName(head)
 
 prop = vtk.vtkVolumeProperty()
 prop.SetInterpolationTypeToLinear()

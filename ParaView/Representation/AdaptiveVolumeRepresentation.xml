@@ -55,7 +55,7 @@
           <Entry value="2" text="Paper, GPU" />
         </EnumerationDomain>
         <Documentation>The steps (h0, h_min, h_max): Custom, as set below, or the paper's CPU
-          or GPU tuning (Rendering/Core/avrIntegrator.h), which replace them while
+          or GPU tuning (Core/avrIntegrator.h), which replace them while
           chosen.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="InitialStep" label="Initial Step (h0)"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The budget error control on the GPU: the GLSL side of Rendering/Core/avrBudget.cxx, with
+// The budget error control on the GPU: the GLSL side of Core/avrBudget.cxx, with
 // the same functions in the same order. A fix in one is owed to the other. Float-only
 // differences: the round-off constant, 1e30 where the C++ has infinity, and a series for
 // 1 - exp(-x) where the C++ calls expm1.

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The emission-absorption model on the GPU: the GLSL side of Rendering/Core/avrModel.h.
+// The emission-absorption model on the GPU: the GLSL side of Core/avrModel.h.
 // Pasted by vtkAdaptiveVolumeMapper into VTK's ray-cast fragment shader after VTK's own
 // declarations (the in_* uniforms), with avrConstants.h and the mapper's own defines before it:
 // the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function

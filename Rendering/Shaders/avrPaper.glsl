@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper error control on the GPU, adaptive Simpson as the slides publish it: the GLSL side
-// of IntegratePaper in Rendering/Core/avrIntegrator.cxx, with the same functions in the same
+// of IntegratePaper in Core/avrIntegrator.cxx, with the same functions in the same
 // order. A fix in one is owed to the other.
 //
 // The mapper defines AVR_COUPLED (the outer step restarts at each inner step, else it keeps

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The Riemann sum on the GPU: the GLSL side of IntegrateRiemann in Rendering/Core/avrIntegrator.cxx.
+// The Riemann sum on the GPU: the GLSL side of IntegrateRiemann in Core/avrIntegrator.cxx.
 // AVR_RIEMANN_STOCK selects VTK's placement (first sample one step in, every step full length),
 // else midpoint samples with a clipped last step.
 

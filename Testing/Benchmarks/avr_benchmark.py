@@ -74,9 +74,10 @@ KEPT_FRACTION = 0.001
 # epsilon of the table, so that the light they leave behind is within every epsilon.
 FIXED_STEP_TOLERANCE = min(TOLERANCES)
 
-# The MRI heads: file names in Debian's mricron-data folder, or in the one --heads names.
-HEAD_FOLDER = "/usr/share/mricron/templates"
-head_folder = HEAD_FOLDER
+# The MRI heads: file names in the folder --heads names, by default the one the build's CMake
+# cache variable of this name found (Debian's mricron-data), which Module/setup.sh exports.
+HEAD_FOLDER_VARIABLE = "AdaptiveVolume_MRI_DIR"
+head_folder = os.environ.get(HEAD_FOLDER_VARIABLE, "")
 HEAD = "ch2.nii.gz"
 HEAD_FINE = "ch2better.nii.gz"
 # The sharpness study: half-widths of a spike of opacity at the middle of the range, as
@@ -108,7 +109,8 @@ def nifti(name):
     path = os.path.join(head_folder, name)
     if not os.path.exists(path):
         raise SystemExit("missing %s: install Debian's mricron-data (Module/setup.sh does), or "
-                         "name the folder that holds it with --heads" % path)
+                         "name the folder that holds it with --heads or %s"
+                         % (path, HEAD_FOLDER_VARIABLE))
     reader = vtkNIFTIImageReader()
     reader.SetFileName(path)
     reader.Update()
@@ -680,9 +682,9 @@ def main(argv=None):
     parser.add_argument("--paths", nargs="+", choices=PATHS, default=list(PATHS),
                         help="the paths to measure, each with its peer (default: both; the "
                              "reference is rendered in any case)")
-    parser.add_argument("--heads", default=HEAD_FOLDER, metavar="DIR",
-                        help="the folder with %s and %s (default: %s)" % (HEAD, HEAD_FINE,
-                                                                        HEAD_FOLDER))
+    parser.add_argument("--heads", default=head_folder, metavar="DIR",
+                        help="the folder with %s and %s (default: $%s, %r)"
+                             % (HEAD, HEAD_FINE, HEAD_FOLDER_VARIABLE, head_folder))
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     head_folder = args.heads

@@ -1,7 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The benchmark's ParaView rows, pvbatch's side (run-benchmark-paraview.sh runs it, on 1 rank
-and on 2 through MPI): the test scene (Testing/ParaView/avr_pvscene.py) at PIXELS^2 drawn as
+and on 2 through MPI): the test scene (ParaView/Testing/avr_pvscene.py) at PIXELS^2 drawn as
 "Adaptive Volume" (coupled, budget control) at each tolerance, by the same representation's
 midpoint Riemann sum at each step, and by ParaView's stock "Volume" (its own sample distance);
 each timed over FRAMES renders after one untimed, and saved once. Writes DIR/PREFIX-*.png and
@@ -17,7 +17,7 @@ import time
 
 from paraview.simple import LoadPlugin, Render, XMLImageDataReader
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "ParaView"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ParaView", "Testing"))
 import avr_pvrender  # noqa: E402
 import avr_pvscene as scene  # noqa: E402
 

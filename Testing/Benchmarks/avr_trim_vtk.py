@@ -18,7 +18,7 @@ import zipfile
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 # The Python files whose vtkmodules imports are the bundle's roots.
-IMPORTERS = ("Module/adaptivevolume/*.py", "Testing/Benchmarks/avr_benchmark*.py")
+IMPORTERS = ("Python/adaptivevolume/*.py", "Testing/Benchmarks/avr_benchmark*.py")
 # Pure Python helpers of vtkmodules that the importers use (numpy_support).
 HELPERS = ("vtkmodules/__init__.py", "vtkmodules/util/")
 MODULE = re.compile(r"\bvtkmodules\.(vtk\w+)")

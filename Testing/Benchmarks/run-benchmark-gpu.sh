@@ -20,11 +20,12 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 bundle="$root/.gpu-bundle"
 vtk_version=${AVR_GPU_VTK_VERSION:-9.7.2}
 work=${AVR_GPU_WORK:-/tmp/adaptivevolume-gpu}
-heads=/usr/share/mricron/templates
 # Debian's GL loaders: the NVIDIA driver brings the vendor library, not libglvnd's libEGL.
 gl_packages="libegl1 libglvnd0 libopengl0 libgl1 libglx0 libgles2"
 
 prepare() {
+  # The heads' folder Module/setup.sh exports from the build's configuration.
+  local heads=${AdaptiveVolume_MRI_DIR:?set it to the folder of the MRI heads, or source Module/setup.sh}
   rm -rf "$bundle"
   mkdir -p "$bundle/gl" "$bundle/heads" "$work/wheel"
   python3 -m pip download -q --no-deps --only-binary=:all: --python-version 3.12 \

@@ -16,7 +16,7 @@ work="$avr_build/Testing/Temporary/paraview-benchmark"
 rm -rf "$work"
 mkdir -p "$work"
 PYTHONPATH="$avr_build/lib/python3/dist-packages" /usr/bin/python3 \
-  "$avr_root/Testing/ParaView/avr_pvreference.py" prepare "$work" "$pixels"
+  "$avr_root/ParaView/Testing/avr_pvreference.py" prepare "$work" "$pixels"
 benchmark=("$avr_root/Testing/Benchmarks/avr_paraview_benchmark.py" "$avr_pv_plugin" "$work")
 PYTHONPATH="$avr_pv_pythonpath" pvbatch "${benchmark[@]}" ranks-1 "$pixels" "$frames"
 PYTHONPATH="$avr_pv_pythonpath" mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch \
@@ -24,7 +24,7 @@ PYTHONPATH="$avr_pv_pythonpath" mpirun --allow-run-as-root --oversubscribe -np 2
 {
   echo "# ParaView rows ($(date -u +%Y-%m-%d), $(nproc) cores, Mesa llvmpipe through Xvfb)"
   echo
-  echo "Marschner-Lobb 64^3 (Testing/ParaView/avr_pvscene.py) at ${pixels}^2, $frames frames each;"
+  echo "Marschner-Lobb 64^3 (ParaView/Testing/avr_pvscene.py) at ${pixels}^2, $frames frames each;"
   echo "\`bash Testing/Benchmarks/run-benchmark-paraview.sh $pixels $frames\`."
   PYTHONPATH="$avr_build/lib/python3/dist-packages" /usr/bin/python3 \
     "$avr_root/Testing/Benchmarks/avr_paraview_report.py" "$work" ranks-1 ranks-2

@@ -7,7 +7,7 @@ foreach (test IN ITEMS TestAdaptiveVolumeMapper TestBricks TestIntegratorAPI)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
       "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline" "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(AdaptiveVolumePython-${test} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination};AdaptiveVolume_MRI_DIR=${AdaptiveVolume_MRI_DIR}")
 endforeach ()
 
 # A short run of the random scenes (Testing/run-random-scenes.sh runs a thousand).
@@ -17,11 +17,18 @@ set_tests_properties(AdaptiveVolumePython-TestRandomScenes PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 
 # The Python examples run as documented (on VTK from PyPI too: run-pypi-tests.sh).
+# The head example is not run where there is no head (CTest lists it as disabled).
+set(no_head ON)
+if (EXISTS "${AdaptiveVolume_MRI_DIR}/ch2.nii.gz")
+  set(no_head OFF)
+endif ()
 add_test(NAME AdaptiveVolumePython-ExampleRenderVolume
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary/render_volume.png")
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/render_volume.png"
+    "${AdaptiveVolume_MRI_DIR}/ch2.nii.gz")
 set_tests_properties(AdaptiveVolumePython-ExampleRenderVolume PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}"
+  DISABLED ${no_head})
 add_test(NAME AdaptiveVolumePython-ExampleFiveLines
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/five_lines.py"
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")

@@ -16,5 +16,5 @@ add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
 add_link_options(-fsanitize=address,undefined)
 
 # The core's and its tests' own lists, not copies.
-add_subdirectory(../../Rendering/Core core)
-add_subdirectory(../Core tests)
+add_subdirectory(../.. core)
+add_subdirectory(.. tests)

@@ -14,6 +14,8 @@ versions=${AVR_PYPI_VTK_VERSIONS:-9.5.2 9.7.2}
 bases=${AVR_PYPI_VENVS:-${XDG_CACHE_HOME:-$HOME/.cache}/adaptivevolume}
 work="$root/build/pypi"
 temporary="$root/build/Testing/Temporary/pypi"
+# The head the tests read: in the folder Module/setup.sh exports from the build's configuration.
+head="${AdaptiveVolume_MRI_DIR:-}/ch2.nii.gz"
 rm -rf "$work"
 mkdir -p "$bases" "$work/wheel" "$temporary"
 
@@ -40,15 +42,20 @@ for version in $versions; do
   osmesa=(env -u DISPLAY VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow
     VTK_TESTING_IMAGE_COMPARE_METHOD=LEGACY_VALID "$venv/bin/python")
   echo "-- TestAdaptiveVolumeMapper.py on vtk $version (OSMesa)"
-  (cd "$temporary" && "${osmesa[@]}" "$root/Testing/Python/TestAdaptiveVolumeMapper.py" \
-    "$root/Testing/Data/Baseline" "$temporary")
+  (cd "$temporary" && "${osmesa[@]}" "$root/Rendering/Testing/Python/TestAdaptiveVolumeMapper.py" \
+    "$root/Rendering/Testing/Data/Baseline" "$temporary")
   echo "-- the README's examples on vtk $version (OSMesa)"
   rm -f "$temporary/volume.png" "$temporary/head.png"
-  (cd "$temporary" && "${osmesa[@]}" "$root/Examples/Python/five_lines.py" &&
-    "${osmesa[@]}" "$root/Examples/Python/render_volume.py" head.png)
-  test -s "$temporary/volume.png" && test -s "$temporary/head.png"
+  (cd "$temporary" && "${osmesa[@]}" "$root/Examples/Python/five_lines.py")
+  test -s "$temporary/volume.png"
+  if [ -f "$head" ]; then
+    (cd "$temporary" && "${osmesa[@]}" "$root/Examples/Python/render_volume.py" head.png "$head")
+    test -s "$temporary/head.png"
+  else
+    echo "skipped: render_volume.py (no $head; AdaptiveVolume_MRI_DIR names the heads' folder)"
+  fi
   echo "-- random scenes on vtk $version (OSMesa)"
-  "${osmesa[@]}" "$root/Testing/Python/TestRandomScenes.py" --scenes 12 --seed "${version//./}"
+  "${osmesa[@]}" "$root/Rendering/Testing/Python/TestRandomScenes.py" --scenes 12 --seed "${version//./}"
   echo "-- the benchmark's quick mode on vtk $version (OSMesa)"
   (cd "$temporary" && "${osmesa[@]}" "$root/Testing/Benchmarks/TestBenchmarkQuick.py" \
     "$temporary/benchmark-$version")

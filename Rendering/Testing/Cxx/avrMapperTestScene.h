@@ -27,12 +27,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 namespace avrtest
 {
-// Debian's mricron-data: the Colin27 T1 head, 181 x 217 x 181, 8-bit, 1 mm.
-constexpr const char* HeadFile = "/usr/share/mricron/templates/ch2.nii.gz";
+// The Colin27 T1 head, 181 x 217 x 181, 8-bit, 1 mm: ch2.nii.gz in the folder the CMake cache
+// variable AdaptiveVolume_MRI_DIR names (Debian's mricron-data), which CTest passes to the tests
+// in their environment under the same name.
+constexpr const char* HeadFolderVariable = "AdaptiveVolume_MRI_DIR";
+constexpr const char* HeadName = "ch2.nii.gz";
 
 // What float arithmetic adds to a GPU image on top of the integrator's own error, as an
 // allowance beside epsilon: GPU and CPU integrating the same midpoint sum (h = 0.1 voxels)
@@ -49,10 +54,20 @@ inline vtkSmartPointer<vtkImageData> MarschnerLobb(int size)
   return source->GetOutput();
 }
 
+// The head, or null with a message saying why the check that needs it is skipped.
 inline vtkSmartPointer<vtkImageData> Head()
 {
+  const char* folder = std::getenv(HeadFolderVariable);
+  const std::string path = std::string(folder ? folder : "") + "/" + HeadName;
+  if (!folder || !std::ifstream(path).good())
+  {
+    std::printf("skipped: no %s in %s = '%s' (install Debian's mricron-data, or set the CMake "
+                "cache variable to the folder that holds it)\n",
+      HeadName, HeadFolderVariable, folder ? folder : "");
+    return nullptr;
+  }
   vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(HeadFile);
+  reader->SetFileName(path.c_str());
   reader->Update();
   return reader->GetOutput();
 }

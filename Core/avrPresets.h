@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 // The named transfer-function presets over the normalised scalar range [0, 1], VTK-free so that
-// vtkAdaptiveVolumePresets and the Python package (Module/Python) read the same table.
+// vtkAdaptiveVolumePresets and the Python package (Python/pip) read the same table.
 #ifndef avrPresets_h
 #define avrPresets_h
 

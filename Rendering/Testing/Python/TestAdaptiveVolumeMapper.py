@@ -42,7 +42,10 @@ THRESHOLD = 0.15  # VTK's default for vtkRegressionTestImage
 FLOAT_FLOOR = 2e-4  # as the C++ tests (avrMapperTestScene.h)
 MIDPOINT_FLOOR = 1e-4  # GPU against CPU, the same midpoint sum (TestAdaptiveVolumeMapperAgreement)
 REFERENCE = adaptivevolume.REFERENCE
-HEAD = "/usr/share/mricron/templates/ch2.nii.gz"  # Debian's mricron-data
+# The MRI head in the folder the CMake cache variable of this name finds (Debian's mricron-data),
+# passed in the environment under the same name.
+HEAD_FOLDER_VARIABLE = "AdaptiveVolume_MRI_DIR"
+HEAD = os.path.join(os.environ.get(HEAD_FOLDER_VARIABLE, ""), "ch2.nii.gz")
 HEAD_PIXELS = 48
 # What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
 # is still there.
@@ -307,7 +310,8 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         TestAdaptiveVolumeMapperAgreement sees it, smaller: coupled at eps = 0.005 against the
         CPU reference, at the CPU path's cost."""
         if not os.path.exists(HEAD):
-            self.skipTest("no %s (Debian's mricron-data)" % HEAD)
+            self.skipTest("no %s: install Debian's mricron-data, or set %s to the folder that "
+                          "holds it" % (HEAD, HEAD_FOLDER_VARIABLE))
         reader = vtkNIFTIImageReader()
         reader.SetFileName(HEAD)
         reader.Update()

@@ -317,8 +317,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             return
         image = self.GetInput()
         if image is None:
-            _message("Error", self, "No input image data: call SetInputData() or "
-                     "SetInputConnection().")
+            _message("Error", self, _core.NO_INPUT_MESSAGE)
             return
         traits = self._scene_traits(volume, image)
         reason = _core.shader_fallback_reason(**traits)
@@ -327,7 +326,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             return
         invalid = _core.validate(self._settings)
         if invalid:
-            _message("Error", self, "Invalid settings: %s(the last valid ones are used)" % invalid)
+            _message("Error", self, invalid + " (the last valid ones are used)")
         else:
             self._valid = dict(self._settings)
         clamped = _core.shader_tolerance_warning(self._valid["Tolerance"])

@@ -11,21 +11,14 @@ find_package(pybind11 CONFIG REQUIRED)
 find_package(glm REQUIRED) # header-only: Debian's libglm-dev
 
 set(avr_root "${CMAKE_CURRENT_SOURCE_DIR}/../..")
-add_subdirectory("${avr_root}/Rendering/Core" core)
+add_subdirectory("${avr_root}/Core" core)
+include("${avr_root}/Rendering/Shaders/avrShaderFiles.cmake")
 
 pybind11_add_module(_core avrPythonCore.cxx)
-target_include_directories(_core PRIVATE "${avr_root}/Data/Generators")
 target_link_libraries(_core PRIVATE AdaptiveVolumeCore)
 
 set(package_dir adaptivevolume)
 install(TARGETS _core DESTINATION "${package_dir}")
-file(GLOB package_files "${avr_root}/Module/adaptivevolume/*.py")
+file(GLOB package_files "${avr_root}/Python/adaptivevolume/*.py")
 install(FILES ${package_files} DESTINATION "${package_dir}")
-install(FILES
-  "${avr_root}/Rendering/Shaders/avrBudget.glsl"
-  "${avr_root}/Rendering/Shaders/avrModel.glsl"
-  "${avr_root}/Rendering/Shaders/avrPaper.glsl"
-  "${avr_root}/Rendering/Shaders/avrRayCast.glsl"
-  "${avr_root}/Rendering/Shaders/avrRiemann.glsl"
-  "${avr_root}/Rendering/Core/avrConstants.h"
-  DESTINATION "${package_dir}/shaders")
+install(FILES ${avr_shader_files} DESTINATION "${package_dir}/shaders")

@@ -15,7 +15,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../../Module/setup.sh"
 source "$avr_root/ParaView/setup.sh"
 source "$avr_root/Module/xvfb.sh"
-here="$avr_root/Testing/ParaView"
+here="$avr_root/ParaView/Testing"
 work="$avr_build/Testing/Temporary/paraview"
 rm -rf "$work"
 mkdir -p "$work"

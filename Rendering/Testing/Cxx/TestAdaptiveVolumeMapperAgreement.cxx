@@ -154,7 +154,10 @@ int TestAdaptiveVolumeMapperAgreement(int, char*[])
 {
   vtkSmartPointer<vtkImageData> ml = avrtest::MarschnerLobb(64);
   int failures = Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSmooth", 64, false);
-  failures += Check("MRI head (ch2)", avrtest::Head(), "MRIHead", 48, true);
+  if (vtkSmartPointer<vtkImageData> head = avrtest::Head())
+  {
+    failures += Check("MRI head (ch2)", head, "MRIHead", 48, true);
+  }
   failures += Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSpike", 48, true);
   failures += Check("Marschner-Lobb 64^3", ml, "OpaqueBand", 48, true);
   std::printf("Marschner-Lobb 32^3 in each scalar type, MarschnerLobbSpike, 32 x 32, parallel\n");

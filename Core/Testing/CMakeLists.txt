@@ -3,9 +3,6 @@
 # Unit tests of the VTK-free numerical core: they link the core alone.
 add_executable(TestAdaptiveVolumeCore TestAdaptiveVolumeCore.cxx)
 target_link_libraries(TestAdaptiveVolumeCore PRIVATE AdaptiveVolumeCore)
-# The Marschner-Lobb formula, shared with vtkMarschnerLobbSource.
-target_include_directories(TestAdaptiveVolumeCore PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../../Data/Generators")
 
 foreach (part IN ITEMS closed-forms convergence reference hard-cases hostile)
   add_test(NAME AdaptiveVolumeCore-${part} COMMAND TestAdaptiveVolumeCore ${part})

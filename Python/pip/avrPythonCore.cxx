@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // adaptivevolume._core: the VTK-free numerical core for Python, for the users of PyPI's VTK
 // (which ships no C++ SDK to build the VTK module against). Numpy arrays in and out; the
-// Python package (Module/adaptivevolume) reads VTK's objects into them.
+// Python package (Python/adaptivevolume) reads VTK's objects into them.
 #include "avrConstants.h"
 #include "avrImage.h"
 #include "avrIntegrator.h"
@@ -237,7 +237,7 @@ py::tuple IntegrateImage(const ImageScene& image, Doubles ndcToWorld, int width,
   const std::string invalid = avr::Validate(voxelUnits);
   if (!invalid.empty())
   {
-    throw std::invalid_argument("Invalid settings: " + invalid);
+    throw std::invalid_argument(invalid);
   }
   const avr::Settings s = avr::InWorldLengths(voxelUnits, image.Field.GetVoxelSize());
   avr::ImageRays rays;
@@ -385,7 +385,8 @@ PYBIND11_MODULE(_core, m)
     "vtkAdaptiveVolumeImageComparison measures it (avr::CompareImages).");
   m.def(
     "validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
-    "Empty when the settings are usable, else what is wrong with them.");
+    "Empty when the settings are usable, else the message that says what is wrong with them.");
+  m.attr("NO_INPUT_MESSAGE") = avr::NoInputMessage;
   // The enumerations' values, as the VTK classes' constants.
   m.attr("RIEMANN") = static_cast<int>(avr::Method::Riemann);
   m.attr("COUPLED") = static_cast<int>(avr::Method::Coupled);

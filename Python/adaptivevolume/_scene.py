@@ -86,7 +86,7 @@ class SceneCache:
     def update(self, image, prop, scalars=None):
         """scalars: the point array to integrate (default: the image's active scalars)."""
         if image is None:
-            raise ValueError("No input image data.")
+            raise ValueError(_core.NO_INPUT_MESSAGE)
         if scalars is None:
             scalars = image.GetPointData().GetScalars()
         key = (id(image), image.GetMTime(), id(scalars), id(prop), prop.GetMTime(),

@@ -318,6 +318,7 @@ std::string Validate(const Settings& s)
   if (!text.empty())
   {
     text.pop_back();
+    text = "Invalid settings: " + text;
   }
   return text;
 }

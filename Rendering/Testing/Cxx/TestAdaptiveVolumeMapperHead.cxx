@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the AdaptiveVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The MRI head (Debian's mricron-data ch2.nii.gz), coupled at epsilon 0.005, parallel
-// projection, from the left side: the profile of the face.
+// The MRI head (ch2.nii.gz, Debian's mricron-data; skipped where absent), coupled at epsilon 0.005,
+// parallel projection, from the left side: the profile of the face.
 #include "avrMapperTestScene.h"
 
 #include "vtkRegressionTestImage.h"
@@ -9,6 +9,10 @@
 int TestAdaptiveVolumeMapperHead(int argc, char* argv[])
 {
   vtkSmartPointer<vtkImageData> data = avrtest::Head();
+  if (!data)
+  {
+    return VTK_SKIP_RETURN_CODE;
+  }
   vtkSmartPointer<vtkVolumeProperty> property = avrtest::Property("MRIHead", data);
   avrtest::Scene scene(data, property, 160, 160);
   vtkCamera* camera = scene.Renderer->GetActiveCamera();

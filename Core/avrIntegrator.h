@@ -149,8 +149,13 @@ Settings InWorldLengths(Settings voxelUnits, double voxel);
 constexpr double MinReferenceTolerance = 1e-12;
 
 /// Empty when the settings (lengths in voxel units, as the VTK classes take them) are usable,
-/// else what is wrong with them.
+/// else the message that says what is wrong with them, as the VTK classes and the Python class
+/// report it.
 std::string Validate(const Settings& settings);
+
+/// What the VTK classes and the Python class report when they have no image to draw.
+inline constexpr const char* NoInputMessage =
+  "No input image data: call SetInputData() or SetInputConnection().";
 
 struct RayResult
 {

@@ -3,7 +3,7 @@
 // What the GLSL integrator reads besides VTK's own volume texture and what it is compiled with:
 // the switches, the min-max block grid and the transfer functions' pieces in VTK's table
 // coordinates, and the uniforms. Computed here once, VTK-free, for the compiled mapper and for
-// the Python one (Module/Python).
+// the Python one (Python/pip).
 #ifndef avrShaderInputs_h
 #define avrShaderInputs_h
 
