@@ -74,6 +74,12 @@ double ValueOf(T v)
     return static_cast<double>(v);
   }
 }
+// Set()'s refusals, worded as the VTK classes and the Python package report them.
+bool Refuse(std::string* error, const char* what, const std::string& why)
+{
+  *error = std::string("Unusable ") + what + ": " + why + ".";
+  return false;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -144,25 +150,45 @@ bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dv
 }
 
 //------------------------------------------------------------------------------
+std::string InputProblem(const InputTraits& input)
+{
+  if (input.Empty)
+  {
+    return "The input's extent is empty.";
+  }
+  if (!input.HasScalars)
+  {
+    return "The input has no point scalars.";
+  }
+  if (input.Components != 1)
+  {
+    return "The input scalars \"" + input.ScalarsName + "\" have " +
+      std::to_string(input.Components) + " components; exactly one is supported.";
+  }
+  if (input.Oriented)
+  {
+    return "Oriented image data (a direction matrix other than identity) is not supported.";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool Volume::Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
   ScalarArray scalars, bool nearest, std::string* error)
 {
   if (dims.x < 1 || dims.y < 1 || dims.z < 1)
   {
-    *error = "the grid has an empty extent";
-    return false;
+    return Refuse(error, "input", "the grid has an empty extent");
   }
   if (!scalars.Data || scalars.Count != static_cast<size_t>(dims.x) * dims.y * dims.z)
   {
-    *error = "the number of scalars does not match the grid";
-    return false;
+    return Refuse(error, "input", "the number of scalars does not match the grid");
   }
   for (int k = 0; k < 3; ++k)
   {
     if (!(spacing[k] > 0.0) || !std::isfinite(spacing[k]) || !std::isfinite(origin[k]))
     {
-      *error = "the spacing must be positive and finite, the origin finite";
-      return false;
+      return Refuse(error, "input", "the spacing must be positive and finite, the origin finite");
     }
   }
   this->Dims = dims;
@@ -307,39 +333,52 @@ void Volume::BuildBlocksIn(const T* values)
 }
 
 //------------------------------------------------------------------------------
+std::string TransferReadingWarning(bool nodesBend, bool colorSpaceNotRgb)
+{
+  std::string text;
+  if (colorSpaceNotRgb)
+  {
+    text = "The colour transfer function interpolates in a space other than RGB; this model "
+           "interpolates RGB linearly between its nodes.";
+  }
+  if (nodesBend)
+  {
+    text += std::string(text.empty() ? "" : " ") +
+      "Transfer-function nodes with a midpoint other than 0.5 or a non-zero sharpness are joined "
+      "linearly by this model.";
+  }
+  return text;
+}
+
+//------------------------------------------------------------------------------
 bool TransferFunction::Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color,
   bool clampColor, double unitDistance, std::string* error)
 {
   if (opacity.empty())
   {
-    *error = "the scalar opacity function has no nodes";
-    return false;
+    return Refuse(error, "volume property", "the scalar opacity function has no nodes");
   }
   if (color.empty())
   {
-    *error = "the colour transfer function has no nodes";
-    return false;
+    return Refuse(error, "volume property", "the colour transfer function has no nodes");
   }
   if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
   {
-    *error = "the scalar opacity unit distance must be positive";
-    return false;
+    return Refuse(error, "volume property", "the scalar opacity unit distance must be positive");
   }
   for (const std::string& nonFinite : { NonFiniteNode(opacity, 1, "the scalar opacity function's"),
          NonFiniteNode(color, 3, "the colour transfer function's") })
   {
     if (!nonFinite.empty())
     {
-      *error = nonFinite;
-      return false;
+      return Refuse(error, "volume property", nonFinite);
     }
   }
   auto byX = [](const Node& a, const Node& b) { return a.X < b.X; };
   if (!std::is_sorted(opacity.begin(), opacity.end(), byX) ||
     !std::is_sorted(color.begin(), color.end(), byX))
   {
-    *error = "transfer function nodes must be sorted by scalar";
-    return false;
+    return Refuse(error, "volume property", "transfer function nodes must be sorted by scalar");
   }
   this->Warning.clear();
   if (OutsideUnit(opacity, 1))

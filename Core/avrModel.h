@@ -55,12 +55,26 @@ struct ScalarArray
 
 /// A scalar field on a regular grid, with trilinear (or nearest) reconstruction. It reads the
 /// scalars where they are, in their own type, and keeps only its min-max blocks besides.
+/// What the VTK classes and the Python package know of an input image before reading it.
+struct InputTraits
+{
+  bool Empty = false;      // no points, or an empty extent
+  bool HasScalars = true;  // the array to integrate exists
+  int Components = 1;      // its number of components
+  std::string ScalarsName; // its name, for the message
+  bool Oriented = false;   // a direction matrix other than identity
+};
+
+/// Empty when the model can read such an input, else the error to report.
+std::string InputProblem(const InputTraits& input);
+
 /// Non-finite samples read as NaN; any cell touching one is transparent.
 class Volume
 {
 public:
   /// Refers to the scalars (dims.x * dims.y * dims.z of them); \p dims counts points per axis
-  /// (>= 1 each).
+  /// (>= 1 each). On false, \p error holds the message the VTK classes and the Python package
+  /// report.
   bool Set(const glm::ivec3& dims, const glm::dvec3& origin, const glm::dvec3& spacing,
     ScalarArray scalars, bool nearest, std::string* error);
   /// Takes the scalars over.
@@ -139,6 +153,18 @@ private:
   std::vector<BlockRange> Blocks;
 };
 
+/// Whether a VTK transfer-function node's midpoint and sharpness bend the segment after it
+/// (anything but the linear default), which this model joins linearly.
+constexpr bool NodeBends(double midpoint, double sharpness)
+{
+  return midpoint != 0.5 || sharpness != 0.0;
+}
+
+/// What reading VTK's transfer functions into this model loses, as the VTK classes and the
+/// Python package warn it (empty when nothing): nodes that bend, and a colour function that
+/// interpolates in a space other than RGB.
+std::string TransferReadingWarning(bool nodesBend, bool colorSpaceNotRgb);
+
 /// Piecewise-linear transfer functions: opacity alpha(s) and colour C(s), and the extinction
 /// tau(s) = -ln(1 - min(alpha, AVR_ALPHA_MAX)) / u they define.
 class TransferFunction
@@ -154,7 +180,8 @@ public:
   /// is zero outside its nodes' range, as in VTK. The functions between the nodes are clamped
   /// to [0, 1], as a framebuffer clamps what it is given: the opacity at AVR_ALPHA_MAX, each
   /// colour channel where it leaves [0, 1], so that the premultiplied colour never exceeds
-  /// the opacity. GetWarning() says when nodes lay outside and were so clamped.
+  /// the opacity. GetWarning() says when nodes lay outside and were so clamped. On false,
+  /// \p error holds the message the VTK classes and the Python package report.
   bool Set(std::vector<Node> opacity, bool clampOpacity, std::vector<Node> color, bool clampColor,
     double unitDistance, std::string* error);
   const std::string& GetWarning() const { return this->Warning; }

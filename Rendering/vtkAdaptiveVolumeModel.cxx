@@ -23,8 +23,7 @@
 
 namespace
 {
-// Reads the nodes of a piecewise function; true if any node bends (midpoint or sharpness not
-// the linear default), which this model joins linearly.
+// Reads the nodes of a piecewise function; true if any node bends (avr::NodeBends).
 bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>& nodes)
 {
   bool bends = false;
@@ -33,7 +32,7 @@ bool ReadNodes(vtkPiecewiseFunction* f, std::vector<avr::TransferFunction::Node>
     double v[4];
     f->GetNodeValue(i, v);
     nodes.push_back({ v[0], glm::dvec3(v[1], v[1], v[1]) });
-    bends = bends || v[2] != 0.5 || v[3] != 0.0;
+    bends = bends || avr::NodeBends(v[2], v[3]);
   }
   return bends;
 }
@@ -46,7 +45,7 @@ bool ReadNodes(vtkColorTransferFunction* f, std::vector<avr::TransferFunction::N
     double v[6];
     f->GetNodeValue(i, v);
     nodes.push_back({ v[0], glm::dvec3(v[1], v[2], v[3]) });
-    bends = bends || v[4] != 0.5 || v[5] != 0.0;
+    bends = bends || avr::NodeBends(v[4], v[5]);
   }
   return bends;
 }
@@ -85,28 +84,17 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scal
   this->FieldValid = false;
   int dims[3];
   input->GetDimensions(dims);
-  if (input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
-  {
-    vtkErrorWithObjectMacro(reporter, << "The input's extent is empty.");
-    return false;
-  }
-  if (!scalars)
-  {
-    vtkErrorWithObjectMacro(reporter, << "The input has no point scalars.");
-    return false;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorWithObjectMacro(reporter,
-      << "The input scalars \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
-      << scalars->GetNumberOfComponents() << " components; exactly one is supported.");
-    return false;
-  }
+  avr::InputTraits traits;
+  traits.Empty = input->GetNumberOfPoints() == 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1;
+  traits.HasScalars = scalars != nullptr;
+  traits.Components = scalars ? scalars->GetNumberOfComponents() : 1;
+  traits.ScalarsName = scalars && scalars->GetName() ? scalars->GetName() : "";
   vtkMatrix3x3* direction = input->GetDirectionMatrix();
-  if (direction && !direction->IsIdentity())
+  traits.Oriented = direction && !direction->IsIdentity();
+  const std::string problem = avr::InputProblem(traits);
+  if (!problem.empty())
   {
-    vtkErrorWithObjectMacro(reporter,
-      << "Oriented image data (a direction matrix other than identity) is not supported.");
+    vtkErrorWithObjectMacro(reporter, << problem);
     return false;
   }
   // The model reads the scalars where they are, holding the array; one in another layout
@@ -147,7 +135,7 @@ bool vtkAdaptiveVolumeModel::UpdateField(vtkImageData* input, vtkDataArray* scal
   if (!this->Field.Set(glm::ivec3(dims[0], dims[1], dims[2]), start,
         glm::dvec3(spacing[0], spacing[1], spacing[2]), std::move(values), nearest, &error))
   {
-    vtkErrorWithObjectMacro(reporter, << "Unusable input: " << error << ".");
+    vtkErrorWithObjectMacro(reporter, << error);
     return false;
   }
   applyWhole();
@@ -173,6 +161,7 @@ bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* rep
   std::vector<avr::TransferFunction::Node> opacity, color;
   bool bends = ReadNodes(p->GetScalarOpacity(0), opacity);
   bool clampColor = true;
+  bool notRgb = false;
   if (p->GetColorChannels(0) == 1)
   {
     bends = ReadNodes(p->GetGrayTransferFunction(0), color) || bends;
@@ -183,24 +172,18 @@ bool vtkAdaptiveVolumeModel::UpdateTransfer(vtkVolumeProperty* p, vtkObject* rep
     vtkColorTransferFunction* rgb = p->GetRGBTransferFunction(0);
     bends = ReadNodes(rgb, color) || bends;
     clampColor = rgb->GetClamping() != 0;
-    if (rgb->GetColorSpace() != VTK_CTF_RGB)
-    {
-      vtkWarningWithObjectMacro(
-        reporter, << "The colour transfer function interpolates in a space other than RGB; "
-                     "this model interpolates RGB linearly between its nodes.");
-    }
+    notRgb = rgb->GetColorSpace() != VTK_CTF_RGB;
   }
-  if (bends)
+  const std::string lost = avr::TransferReadingWarning(bends, notRgb);
+  if (!lost.empty())
   {
-    vtkWarningWithObjectMacro(
-      reporter, << "Transfer-function nodes with a midpoint other than 0.5 or a non-zero "
-                   "sharpness are joined linearly by this model.");
+    vtkWarningWithObjectMacro(reporter, << lost);
   }
   std::string error;
   if (!this->Transfer.Set(std::move(opacity), p->GetScalarOpacity(0)->GetClamping() != 0,
         std::move(color), clampColor, p->GetScalarOpacityUnitDistance(0), &error))
   {
-    vtkErrorWithObjectMacro(reporter, << "Unusable volume property: " << error << ".");
+    vtkErrorWithObjectMacro(reporter, << error);
     return false;
   }
   if (!this->Transfer.GetWarning().empty())

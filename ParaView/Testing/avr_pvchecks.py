@@ -3,7 +3,9 @@
 """The plugin in pvbatch (one rank): the representation offered for image data only, drawn by
 the project's mapper, its defaults the mapper's own, a uniform changed without a shader
 rebuild, and the inputs the integrator does not model drawn by the stock ray caster with the
-reason, and a partitioned dataset drawn by nothing. Run as: pvbatch avr_pvchecks.py PLUGIN DIR (DIR as avr_pvreference.py prepare makes)."""
+reason, and a partitioned dataset drawn by nothing. Run as:
+
+    pvbatch avr_pvchecks.py PLUGIN DIR   (DIR as avr_pvreference.py prepare makes)"""
 import builtins
 import os
 import sys

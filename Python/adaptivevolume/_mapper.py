@@ -70,7 +70,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
 
     def __init__(self):
         super().__init__()
-        self._settings = {name: _DEFAULTS[name] for name in tuple(_ENUMS) + tuple(_UNIFORM_SETTINGS)}
+        self._settings = {name: _DEFAULTS[name]
+                          for name in tuple(_ENUMS) + tuple(_UNIFORM_SETTINGS)}
         self._valid = dict(self._settings)
         self._exact = True
         self._evaluations = False

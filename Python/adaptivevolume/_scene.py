@@ -7,25 +7,23 @@ import warnings
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import VTK_CTF_RGB
 
 from . import _core
 
 def read_field(image, scalars):
     """(scalars (nz, ny, nx) in their own type, origin, spacing, range) of a
     vtkImageData and its point array scalars (None if it has none); raises ValueError with
-    the compiled module's messages on what it cannot integrate."""
+    the core's message (avr::InputProblem) on what it cannot integrate."""
     dims = image.GetDimensions()
-    if image.GetNumberOfPoints() == 0 or min(dims) < 1:
-        raise ValueError("The input's extent is empty.")
-    if scalars is None:
-        raise ValueError("The input has no point scalars.")
-    if scalars.GetNumberOfComponents() != 1:
-        raise ValueError('The input scalars "%s" have %d components; exactly one is supported.'
-                         % (scalars.GetName() or "", scalars.GetNumberOfComponents()))
     direction = image.GetDirectionMatrix()
-    if direction is not None and not direction.IsIdentity():
-        raise ValueError("Oriented image data (a direction matrix other than identity) is not "
-                         "supported.")
+    problem = _core.input_problem(
+        empty=image.GetNumberOfPoints() == 0 or min(dims) < 1, has_scalars=scalars is not None,
+        components=scalars.GetNumberOfComponents() if scalars is not None else 1,
+        scalars_name=(scalars.GetName() or "") if scalars is not None else "",
+        oriented=direction is not None and not direction.IsIdentity())
+    if problem:
+        raise ValueError(problem)
     raw = vtk_to_numpy(scalars)
     values = raw.reshape(dims[2], dims[1], dims[0])  # a view: the core reads it in place
     extent, origin, spacing = image.GetExtent(), image.GetOrigin(), image.GetSpacing()
@@ -34,28 +32,36 @@ def read_field(image, scalars):
 
 
 def _nodes(function, columns):
+    """The nodes (n, columns), and whether any bends (_core.node_bends)."""
     size = function.GetSize()
     out = np.zeros((size, columns))
+    bends = False
     for i in range(size):
         value = [0.0] * (columns + 2)
         function.GetNodeValue(i, value)
         out[i] = value[:columns]
-    return out
+        bends = bends or _core.node_bends(*value[columns:])
+    return out, bends
 
 
 def read_transfer(prop):
-    """(opacity (n, 2), clamp, colour (n, 4), clamp, unit distance) of component 0."""
-    opacity = prop.GetScalarOpacity(0)
+    """(opacity (n, 2), clamp, colour (n, 4), clamp, unit distance) of component 0, and what
+    the model loses of them (_core.transfer_reading_warning; empty when nothing)."""
+    opacity, bends = _nodes(prop.GetScalarOpacity(0), 2)
+    not_rgb = False
     if prop.GetColorChannels(0) == 1:
-        grey = _nodes(prop.GetGrayTransferFunction(0), 2)
+        grey, grey_bends = _nodes(prop.GetGrayTransferFunction(0), 2)
         color = np.column_stack([grey[:, 0], grey[:, 1], grey[:, 1], grey[:, 1]])
         clamp_color = prop.GetGrayTransferFunction(0).GetClamping() != 0
+        bends = bends or grey_bends
     else:
         rgb = prop.GetRGBTransferFunction(0)
-        color = _nodes(rgb, 4)
+        color, color_bends = _nodes(rgb, 4)
         clamp_color = rgb.GetClamping() != 0
-    return (_nodes(opacity, 2), opacity.GetClamping() != 0, color, clamp_color,
-            prop.GetScalarOpacityUnitDistance(0))
+        bends = bends or color_bends
+        not_rgb = rgb.GetColorSpace() != VTK_CTF_RGB
+    return (opacity, prop.GetScalarOpacity(0).GetClamping() != 0, color, clamp_color,
+            prop.GetScalarOpacityUnitDistance(0), _core.transfer_reading_warning(bends, not_rgb))
 
 
 def ndc_to_world(camera, width, height):
@@ -93,11 +99,12 @@ class SceneCache:
                nearest(prop))
         if key != self._key:
             values, origin, spacing, self.range = read_field(image, scalars)
-            opacity, clamp_opacity, color, clamp_color, unit = read_transfer(prop)
+            opacity, clamp_opacity, color, clamp_color, unit, lost = read_transfer(prop)
             self.scene = _core.ImageScene(values, origin, spacing, nearest(prop), opacity,
                                           clamp_opacity, color, clamp_color, unit)
-            if self.scene.warning:
-                warnings.warn(self.scene.warning, stacklevel=3)
+            for warning in (lost, self.scene.warning):
+                if warning:
+                    warnings.warn(warning, stacklevel=3)
             self._key = key
             return True
         return False

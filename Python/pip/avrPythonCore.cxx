@@ -387,6 +387,18 @@ PYBIND11_MODULE(_core, m)
     "validate", [](const py::dict& settings) { return avr::Validate(MakeSettings(settings, 1.0)); },
     "Empty when the settings are usable, else the message that says what is wrong with them.");
   m.attr("NO_INPUT_MESSAGE") = avr::NoInputMessage;
+  m.def(
+    "input_problem",
+    [](bool empty, bool hasScalars, int components, const std::string& scalarsName, bool oriented) {
+      return avr::InputProblem({ empty, hasScalars, components, scalarsName, oriented });
+    },
+    py::arg("empty"), py::arg("has_scalars"), py::arg("components"), py::arg("scalars_name"),
+    py::arg("oriented"), "Empty when the core can read such an input, else the error to report.");
+  m.def("node_bends", &avr::NodeBends, py::arg("midpoint"), py::arg("sharpness"),
+    "Whether a VTK node's midpoint and sharpness bend the segment after it.");
+  m.def("transfer_reading_warning", &avr::TransferReadingWarning, py::arg("nodes_bend"),
+    py::arg("color_space_not_rgb"),
+    "What reading VTK's transfer functions into the core loses (empty when nothing).");
   // The enumerations' values, as the VTK classes' constants.
   m.attr("RIEMANN") = static_cast<int>(avr::Method::Riemann);
   m.attr("COUPLED") = static_cast<int>(avr::Method::Coupled);

@@ -17,7 +17,8 @@ import time
 
 from paraview.simple import LoadPlugin, Render, XMLImageDataReader
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ParaView", "Testing"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ParaView",
+                                "Testing"))
 import avr_pvrender  # noqa: E402
 import avr_pvscene as scene  # noqa: E402
 

@@ -12,7 +12,8 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ParaView", "Testing"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ParaView",
+                                "Testing"))
 import avr_pvreference  # noqa: E402
 import avr_pvscene as scene  # noqa: E402
 

@@ -17,10 +17,12 @@ import sys
 import threading
 import time
 import unittest
+import warnings
 
 import numpy as np
 from vtkmodules.vtkCommonCore import (VTK_OBJECT, VTK_SIGNED_CHAR, vtkCommand, vtkFileOutputWindow,
-                                      vtkOutputWindow, vtkVersion, vtkWeakReference)
+                                      vtkOutputWindow, vtkStringOutputWindow, vtkVersion,
+                                      vtkWeakReference)
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util import numpy_support
@@ -509,6 +511,13 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         with self.assertRaises(ValueError) as raised:
             adaptivevolume.integrate_image(None, prop, camera, 4, 4)
         self.assertIn("No input image data", str(raised.exception))
+        # The core's words for an input it cannot read (avr::InputProblem), in both variants.
+        pairs = vtkImageData()
+        pairs.SetDimensions(4, 4, 4)
+        pairs.AllocateScalars(VTK_SIGNED_CHAR, 2)
+        with self.assertRaises(ValueError) as raised:
+            adaptivevolume.integrate_image(pairs, prop, camera, 4, 4)
+        self.assertIn("have 2 components; exactly one is supported", str(raised.exception))
         # A floor at which no step is refined.
         with self.assertRaises(ValueError) as raised:
             adaptivevolume.integrate_image(image, prop, camera, 4, 4, InitialStep=1e8,
@@ -536,6 +545,44 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         rgba, evaluations, _ = adaptivevolume.integrate_image(image, prop, camera, 8, 8,
                                                               threads=1)
         self.assertTrue(np.isfinite(rgba).all() and evaluations.sum() > 0)
+
+    def test_13_transfer_reading_warning(self):
+        """Both variants warn, in the core's words (avr::TransferReadingWarning), what the
+        model joins linearly: a node with a midpoint other than 0.5, and a colour function
+        that interpolates in HSV."""
+        image = adaptivevolume.marschner_lobb(8)
+        prop = vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        adaptivevolume.apply_preset("MarschnerLobbSmooth", prop)
+        camera = vtkCamera()
+        camera.SetFocalPoint(3.5, 3.5, 3.5)
+        camera.SetPosition(30.0, 20.0, 40.0)
+
+        def said(**settings):
+            """What one CPU image warned: through VTK's output window (the compiled variant)
+            or Python's warnings (the Python variant)."""
+            window = vtkStringOutputWindow()
+            previous = vtkOutputWindow.GetInstance()
+            vtkOutputWindow.SetInstance(window)
+            try:
+                with warnings.catch_warnings(record=True) as caught:
+                    warnings.simplefilter("always")
+                    adaptivevolume.integrate_image(image, prop, camera, 4, 4, **settings)
+            finally:
+                vtkOutputWindow.SetInstance(previous)
+            return window.GetOutput() + " ".join(str(w.message) for w in caught)
+
+        self.assertNotIn("joined linearly", said())
+        opacity = prop.GetScalarOpacity(0)
+        x, y = [0.0] * 4, [0.0] * 4
+        opacity.GetNodeValue(0, x)
+        opacity.GetNodeValue(1, y)
+        opacity.AddPoint(0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.25, 0.0)
+        prop.GetRGBTransferFunction(0).SetColorSpaceToHSV()
+        text = said()
+        self.assertIn("a midpoint other than 0.5 or a non-zero sharpness are joined linearly",
+                      text)
+        self.assertIn("interpolates in a space other than RGB", text)
 
     def test_10_gl_hostile_input(self):
         """The mapper on what a careful user may hand it: opacity above 1 and colours outside

@@ -86,8 +86,9 @@ class TestBricks(unittest.TestCase):
         prop = vtkVolumeProperty()
         prop.SetInterpolationTypeToLinear()
         adaptivevolume.apply_preset("MarschnerLobbSmooth", prop, 0.0, 1.0)
+        riemann = vtkAdaptiveVolumeIntegrator.RIEMANN
         met = [adaptivevolume.integrate_image(b, prop, cls.camera, PIXELS, PIXELS,
-                                              IntegrationMethod=vtkAdaptiveVolumeIntegrator.RIEMANN)[1] > 0
+                                              IntegrationMethod=riemann)[1] > 0
                for b in cls.bricks]
         return met[0] & met[1]
 

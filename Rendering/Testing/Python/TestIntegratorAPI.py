@@ -74,7 +74,8 @@ class TestIntegratorAPI(unittest.TestCase):
             getattr(it, "Set" + name)(value * 2)
             self.assertAlmostEqual(getattr(it, "Get" + name)(), value * 2)
         text = str(it)
-        for name in list(defaults) + ["IntegrationMethod", "ErrorControl", "OutputSize", "MaxStepsPerRay"]:
+        for name in list(defaults) + ["IntegrationMethod", "ErrorControl", "OutputSize",
+                                      "MaxStepsPerRay"]:
             self.assertIn(name, text)
 
     def test_integrate_ray_closed_form(self):
@@ -91,7 +92,8 @@ class TestIntegratorAPI(unittest.TestCase):
             self.assertGreater(evaluations, 0, method)
             self.assertAlmostEqual(rgba[3], 1.0 - transmittance, delta=1e-7, msg=method)
             for c in range(3):
-                self.assertAlmostEqual(rgba[c], rgb[c] * (1.0 - transmittance), delta=1e-7, msg=method)
+                self.assertAlmostEqual(rgba[c], rgb[c] * (1.0 - transmittance), delta=1e-7,
+                                       msg=method)
         missed = [1.0, 1.0, 1.0, 1.0]
         self.assertEqual(it.IntegrateRay((-5.0, 7.5, 5.5), (-1.0, 0.0, 0.0), missed), 0)
         self.assertEqual(missed, [0.0, 0.0, 0.0, 0.0])
