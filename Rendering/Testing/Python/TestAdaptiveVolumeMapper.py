@@ -179,9 +179,12 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         for line in ("IntegrationMethod: Coupled", "Tolerance: 0.005", "MinStep: 0.1 voxels",
                      "MaxStepsPerRay: 1000000", "ExactInterpolation: On"):
             self.assertIn(line, printed)
-        # The core's one list of settings: each on the mapper and printed, the CPU path's own
-        # not; the paper's two tunings as its slides give them.
-        self.assertEqual(len(adaptivevolume.SETTINGS), 9)
+        # The core's one list of settings (those the README documents at least; a new one
+        # needs no change here): each on the mapper and printed, the CPU path's own not; the
+        # paper's two tunings as its slides give them.
+        self.assertLessEqual({"IntegrationMethod", "ErrorControl", "RiemannPlacement", "Tolerance",
+                              "InitialStep", "MinStep", "MaxStep", "RiemannStep",
+                              "MaxStepsPerRay"}, set(adaptivevolume.SETTINGS))
         self.assertEqual(adaptivevolume.CPU_SETTINGS, ("ReferenceTolerance",))
         for name in adaptivevolume.SETTINGS:
             self.assertTrue(hasattr(m, "Set" + name) and hasattr(m, "Get" + name), name)
