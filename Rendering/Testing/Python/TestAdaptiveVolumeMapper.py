@@ -78,6 +78,21 @@ def adaptive_volume(data, preset):
     return prop, mapper, volume
 
 
+def cpu_scene(size, preset):
+    """Marschner-Lobb size^3 with a preset, and an oblique perspective camera on it, for the
+    CPU path's tests."""
+    image = adaptivevolume.marschner_lobb(size)
+    prop = vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    adaptivevolume.apply_preset(preset, prop)
+    centre = 0.5 * (size - 1)
+    camera = vtkCamera()
+    camera.SetFocalPoint(centre, centre, centre)
+    camera.SetPosition(centre + 64.5, centre + 44.5, centre + 84.5)
+    camera.SetClippingRange(1.0, 300.0)
+    return image, prop, camera
+
+
 def geometry_scene(window, renderer):
     """The scene of TestAdaptiveVolumeMapperGeometry.cxx, step for step."""
     data = adaptivevolume.marschner_lobb(64)
@@ -494,14 +509,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
     def test_9_cpu_hostile_input(self):
         """The CPU path refuses what it cannot integrate by name, in both variants, honours
         Ctrl-C, and the next valid call works."""
-        image = adaptivevolume.marschner_lobb(32)
-        prop = vtkVolumeProperty()
-        prop.SetInterpolationTypeToLinear()
-        adaptivevolume.apply_preset("MarschnerLobbSpike", prop)
-        camera = vtkCamera()
-        camera.SetFocalPoint(15.5, 15.5, 15.5)
-        camera.SetPosition(80.0, 60.0, 100.0)
-        camera.SetClippingRange(1.0, 300.0)
+        image, prop, camera = cpu_scene(32, "MarschnerLobbSpike")
         refused = {"Tolerence": 1e-3, "Tolerance": True, "MinStep": "x",
                    "IntegrationMethod": 42, "ErrorControl": 9, "ReferenceTolerance": 1e-15}
         for name, value in refused.items():
@@ -553,13 +561,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         """Both variants warn, in the core's words (avr::TransferReadingWarning), what the
         model joins linearly: a node with a midpoint other than 0.5, and a colour function
         that interpolates in HSV."""
-        image = adaptivevolume.marschner_lobb(8)
-        prop = vtkVolumeProperty()
-        prop.SetInterpolationTypeToLinear()
-        adaptivevolume.apply_preset("MarschnerLobbSmooth", prop)
-        camera = vtkCamera()
-        camera.SetFocalPoint(3.5, 3.5, 3.5)
-        camera.SetPosition(30.0, 20.0, 40.0)
+        image, prop, camera = cpu_scene(8, "MarschnerLobbSmooth")
 
         def said(**settings):
             """What one CPU image warned: through VTK's output window (the compiled variant)
