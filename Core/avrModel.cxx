@@ -74,6 +74,7 @@ double ValueOf(T v)
     return static_cast<double>(v);
   }
 }
+
 // Set()'s refusals, worded as the VTK classes and the Python package report them.
 bool Refuse(std::string* error, const char* what, const std::string& why)
 {
