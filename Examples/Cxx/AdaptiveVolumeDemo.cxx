@@ -54,6 +54,8 @@ constexpr int TextDpi = 72; // font sizes are in points: one pixel each at 72 dp
 // The error maps: grey up to the tolerance (this level of grey at it), red above.
 constexpr int ErrorGreyAtTolerance = 200;
 constexpr unsigned char ErrorRed[3] = { 255, 40, 30 };
+// The share of the error scale's bar that stands for everything above the tolerance.
+constexpr double ScaleShareAbove = 1.0 / 6.0;
 
 struct Run
 {
@@ -175,6 +177,7 @@ void WritePNG(const std::string& path, const std::vector<unsigned char>& rgb, in
   writer->SetInputData(image);
   writer->Write();
 }
+
 // The montage: RGB in VTK's image order (row 0 at the bottom), placed from the top-left.
 struct Canvas
 {
@@ -385,15 +388,15 @@ int main(int argc, char* argv[])
     }
     montage.Text(presets[row], RowBand / 2, top + size / 2, 90.0);
   }
-  // The error scale under the error maps: 0 to the tolerance in grey, then red.
-  const int scaleLeft = RowBand + 3 * size + size / 4;
+  // The error scale under the two error maps, centred: 0 to the tolerance in grey, then red.
   const int scaleWidth = 3 * size / 2;
-  const int scaleTop = TitleBand + 2 * size + ScaleBand / 6;
+  const int scaleLeft = RowBand + 3 * size + (2 * size - scaleWidth) / 2;
   const int barHeight = ScaleBand / 4;
+  const int scaleTop = TitleBand + 2 * size + barHeight / 2;
+  const int toleranceAt = static_cast<int>((1.0 - ScaleShareAbove) * (scaleWidth - 1));
   for (int i = 0; i < scaleWidth; ++i)
   {
-    // The last sixth of the bar stands for everything above the tolerance.
-    const double v = (6.0 / 5.0) * i / (scaleWidth - 1);
+    const double v = static_cast<double>(i) / toleranceAt;
     for (int j = 0; j < barHeight; ++j)
     {
       ErrorColour(v, montage.At(scaleLeft + i, scaleTop + j));
@@ -401,7 +404,7 @@ int main(int argc, char* argv[])
   }
   const int labelRow = scaleTop + barHeight + FontSize;
   montage.Text("0", scaleLeft, labelRow);
-  montage.Text(eps, scaleLeft + 5 * scaleWidth / 6, labelRow);
+  montage.Text(eps, scaleLeft + toleranceAt, labelRow);
   montage.Text("> eps", scaleLeft + scaleWidth + 2 * FontSize, scaleTop + barHeight / 2);
   montage.Text("error scale", scaleLeft - 3 * FontSize, scaleTop + barHeight / 2);
   WritePNG(out + "/demo.png", montage.RGB, montage.Width, montage.Height);
