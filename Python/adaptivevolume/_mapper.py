@@ -23,10 +23,10 @@ from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
 from . import _core, _scene
 
+# The shaders the pip build installs beside this file (Rendering/Shaders/avrShaderFiles.cmake's
+# one list), each known by its name less the prefix: avrRiemann.glsl is "riemann".
 SHADER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shaders")
-SHADER_FILES = {"constants": "avrConstants.h", "model": "avrModel.glsl",
-                "riemann": "avrRiemann.glsl", "paper": "avrPaper.glsl", "budget": "avrBudget.glsl",
-                "raycast": "avrRayCast.glsl"}
+SHADER_PREFIX = "avr"
 # VTK's template tags the GLSL relies on, as the compiled mapper's: custom uniforms are declared
 # at the first (VTK's declarations less ours, which the GLSL declares: VTK would declare a
 # sampler as an int), the integrator's functions after computeRayDirection() at the second, the
@@ -48,7 +48,8 @@ _UNIFORM_SETTINGS = {name: kind for name, kind, cpu_only in _core.settings()
 
 def _shader_sources():
     sources = {}
-    for key, name in SHADER_FILES.items():
+    for name in sorted(os.listdir(SHADER_DIR)):
+        key = os.path.splitext(name)[0][len(SHADER_PREFIX):].lower()
         with open(os.path.join(SHADER_DIR, name)) as f:
             sources[key] = f.read()
     return sources
