@@ -200,20 +200,18 @@ StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3
   return blocks;
 }
 
-// True if a sharp (onset) knot lies between the scalars lo and hi; the hints are the pieces
-// of samples they may lie in (TransferFunction::PieceOf).
-bool sharpKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHint)
+// True if a sharp (onset) knot lies between the scalars lo and hi, of the pieces loPiece and
+// hiPiece.
+bool sharpKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPiece)
 {
   return lo < hi &&
-    scene.Index->SharpKnotsThrough(scene.Transfer->PieceOf(hi, hiHint)) !=
-    scene.Index->SharpKnotsThrough(scene.Transfer->PieceOf(lo, loHint));
+    scene.Index->SharpKnotsThrough(hiPiece) != scene.Index->SharpKnotsThrough(loPiece);
 }
 
-bool onsetKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHint)
+bool onsetKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPiece)
 {
   return lo < hi &&
-    scene.Index->OnsetKnotsThrough(scene.Transfer->PieceOf(hi, hiHint)) !=
-    scene.Index->OnsetKnotsThrough(scene.Transfer->PieceOf(lo, loHint));
+    scene.Index->OnsetKnotsThrough(hiPiece) != scene.Index->OnsetKnotsThrough(loPiece);
 }
 
 // What s may do between the neighbouring samples u and v, a distance d apart, beyond what
@@ -225,6 +223,13 @@ bool onsetKnotIn(const Scene& scene, double lo, double hi, int loHint, int hiHin
 // far as the step's samples vary (\p variation), and the tau it may reach there counts
 // whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
 // may fall as well as rise: the samples' tau is what may then go missing.
+double beyond(const TransferFunction& transfer, double hidden, double from, double to,
+  int fromPiece, int toPiece, double seen)
+{
+  return from < to ? std::max(hidden, transfer.MaxTau(from, to, fromPiece, toPiece) - seen)
+                   : hidden;
+}
+
 double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double variation,
   const TransferFunction::Point& u, const TransferFunction::Point& v)
 {
@@ -246,44 +251,64 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
   }
   const double seen = std::max(u.Tau, v.Tau);
   double hidden = 0.0;
-  auto beyond = [&](double from, double to, int hint) {
-    if (from < to)
-    {
-      hidden = std::max(hidden, scene.Transfer->MaxTau(from, to, hint, hint) - seen);
-    }
-  };
+  // The pieces of the scalars s may reach, found once for the tests below (the samples'
+  // pieces are the hints).
+  const TransferFunction& transfer = *scene.Transfer;
+  const int loPiece = transfer.PieceOf(lo, low.Piece);
+  const int hiPiece = transfer.PieceOf(hi, high.Piece);
+  const double below = std::max(lo, low.Scalar - variation);
+  const double above = std::min(hi, high.Scalar + variation);
+  const int belowPiece = transfer.PieceOf(below, low.Piece);
+  const int abovePiece = transfer.PieceOf(above, high.Piece);
+  // How far below and above the samples' scalars s is taken to reach unseen: a range each
+  // side, whose largest tau is looked up once.
+  double from = low.Scalar;
+  int fromPiece = low.Piece;
+  double to = high.Scalar;
+  int toPiece = high.Piece;
   if (blocks.Sharp)
   {
     if (sharpKnotIn(scene, low.Scalar, high.Scalar, low.Piece, high.Piece))
     {
       return Infinity;
     }
-    const bool under = sharpKnotIn(scene, lo, low.Scalar, low.Piece, low.Piece);
-    const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, high.Piece);
+    const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
+    const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
     if (under)
     {
-      beyond(lo, low.Scalar, low.Piece);
+      from = lo;
+      fromPiece = loPiece;
     }
     if (over)
     {
-      beyond(high.Scalar, hi, high.Piece);
+      to = hi;
+      toPiece = hiPiece;
     }
     // Across such a knot tau may also fall, to nothing: what the samples' tau would absorb
     // of the light from behind may get through (measured: an alpha = 1 band whose far edge
     // s reached between samples inside it, 0.006 over epsilon = 0.005).
     if (under || over)
     {
-      hidden = std::max(hidden, seen);
+      hidden = seen;
     }
   }
-  const double below = std::max(lo, low.Scalar - variation);
-  const double above = std::min(hi, high.Scalar + variation);
-  if (onsetKnotIn(scene, below, above, low.Piece, high.Piece))
+  // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
+  // range only where no sharp knot did.
+  if (onsetKnotIn(scene, below, above, belowPiece, abovePiece))
   {
-    beyond(below, low.Scalar, low.Piece);
-    beyond(high.Scalar, above, high.Piece);
+    if (below < from)
+    {
+      from = below;
+      fromPiece = belowPiece;
+    }
+    if (above > to)
+    {
+      to = above;
+      toPiece = abovePiece;
+    }
   }
-  return hidden;
+  hidden = beyond(transfer, hidden, from, low.Scalar, fromPiece, low.Piece, seen);
+  return beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
@@ -310,8 +335,11 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
     const glm::dvec3 g0 = ray.IndexAt(t), g1 = ray.IndexAt(t + h);
     blocks = stepBlocks(scene, glm::min(g0, g1), glm::max(g0, g1));
   }
+  const double below = low.Scalar - variation;
+  const double above = high.Scalar + variation;
   if (!undefined && !blocks.Sharp &&
-    !onsetKnotIn(scene, low.Scalar - variation, high.Scalar + variation, low.Piece, high.Piece))
+    !onsetKnotIn(scene, below, above, scene.Transfer->PieceOf(below, low.Piece),
+      scene.Transfer->PieceOf(above, high.Piece)))
   {
     return 0.0;
   }
@@ -458,22 +486,48 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
       break;
     }
     ++result.Steps;
-    const double skipTo = clear ? emptyBlockExit(scene, ray, t) : t;
-    if (skipTo > t)
+    // Empty blocks are skipped in a loop of their own, each skip a step as before, so that a
+    // skip costs its few instructions and not a whole step's (in the GLSL).
+    bool stop = false;
+    double skipTo = clear ? emptyBlockExit(scene, ray, t) : t;
+    while (skipTo > t)
     {
       t = std::min(skipTo, ray.T1);
       haveA = haveB = false;
-      continue;
+      if (!(ray.T1 - t > roundOff))
+      {
+        stop = true;
+        break;
+      }
+      if (result.Steps >= settings.MaxStepsPerRay)
+      {
+        result.Truncated = true;
+        stop = true;
+        break;
+      }
+      ++result.Steps;
+      skipTo = emptyBlockExit(scene, ray, t);
+    }
+    if (stop)
+    {
+      break;
     }
     const double hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
-    if (!haveA)
+    // The step's ends that are not known (a at the start and after a skip, b but after a
+    // halving): one evaluation written out, run twice only where both are missing.
+    while (!haveA || !haveB)
     {
-      a = sample(t);
-      haveA = true;
-    }
-    if (!haveB)
-    {
-      b = sample(t + hs);
+      const TransferFunction::Point p = sample(haveA ? t + hs : t);
+      if (haveA)
+      {
+        b = p;
+        haveB = true;
+      }
+      else
+      {
+        a = p;
+        haveA = true;
+      }
     }
     m = sample(t + 0.5 * hs);
     const Step step = evaluateStep(transfer, a, m, b, hs);

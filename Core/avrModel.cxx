@@ -631,9 +631,8 @@ double TransferFunction::TauOnPiece(int piece, double s) const
 }
 
 //------------------------------------------------------------------------------
-double TransferFunction::MaxTau(double lo, double hi, int loHint, int hiHint) const
+double TransferFunction::MaxTau(double lo, double hi, int first, int last) const
 {
-  const int first = this->PieceOf(lo, loHint), last = this->PieceOf(hi, hiHint);
   double m = std::max(this->TauOnPiece(first, lo), this->TauOnPiece(last, hi));
   if (last > first)
   {

@@ -253,10 +253,10 @@ public:
   /// which s runs linearly from p to q absorbs and emits per unit length.
   void SegmentMeans(const Point& p, const Point& q, double& tau, glm::dvec3& emission) const;
 
-  /// The largest tau over [lo, hi] (lo <= hi): at an end, at a knot between, or the largest
-  /// MaxTau of the pieces wholly inside (a sparse table: two look-ups). The hints are as
-  /// PieceOf's, for lo and hi.
-  double MaxTau(double lo, double hi, int loHint = -1, int hiHint = -1) const;
+  /// The largest tau over [lo, hi] (lo <= hi, of the pieces \p first and \p last): at an end,
+  /// at a knot between, or the largest MaxTau of the pieces wholly inside (a sparse table: two
+  /// look-ups).
+  double MaxTau(double lo, double hi, int first, int last) const;
   /// Level k holds the largest MaxTau of pieces i..i + 2^k - 1 at i.
   const std::vector<std::vector<double>>& GetMaxTauTable() const { return this->MaxTauTable; }
 

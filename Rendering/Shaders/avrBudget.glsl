@@ -143,18 +143,16 @@ float avrEarned(float budget, avrRay ray, float t, float T)
     (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
 }
 
-// True if a sharp (onset) knot lies between the scalars lo and hi; the hints are the pieces
-// of samples they may lie in (avrPieceOf).
-bool avrSharpKnotIn(float lo, float hi, int loHint, int hiHint)
+// True if a sharp (onset) knot lies between the scalars lo and hi, of the pieces loPiece and
+// hiPiece.
+bool avrSharpKnotIn(float lo, float hi, int loPiece, int hiPiece)
 {
-  return lo < hi &&
-    avrPieceTexel(avrPieceOf(hi, hiHint), 4).x != avrPieceTexel(avrPieceOf(lo, loHint), 4).x;
+  return lo < hi && avrPieceTexel(hiPiece, 4).x != avrPieceTexel(loPiece, 4).x;
 }
 
-bool avrOnsetKnotIn(float lo, float hi, int loHint, int hiHint)
+bool avrOnsetKnotIn(float lo, float hi, int loPiece, int hiPiece)
 {
-  return lo < hi &&
-    avrPieceTexel(avrPieceOf(hi, hiHint), 4).y != avrPieceTexel(avrPieceOf(lo, loHint), 4).y;
+  return lo < hi && avrPieceTexel(hiPiece, 4).y != avrPieceTexel(loPiece, 4).y;
 }
 
 // What s may do between the neighbouring samples u and v, a distance d apart, beyond what
@@ -166,9 +164,9 @@ bool avrOnsetKnotIn(float lo, float hi, int loHint, int hiHint)
 // far as the step's samples vary (variation), and the tau it may reach there counts
 // whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
 // may fall as well as rise: the samples' tau is what may then go missing.
-float avrBeyond(float hidden, float from, float to, int hint, float seen)
+float avrBeyond(float hidden, float from, float to, int fromPiece, int toPiece, float seen)
 {
-  return from < to ? max(hidden, avrMaxTau(from, to, hint, hint) - seen) : hidden;
+  return from < to ? max(hidden, avrMaxTau(from, to, fromPiece, toPiece) - seen) : hidden;
 }
 
 float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, avrPoint v)
@@ -190,37 +188,61 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
   }
   float seen = max(u.Tau, v.Tau);
   float hidden = 0.0;
+  // The pieces of the scalars s may reach, found once for the tests below.
+  int loPiece = avrPieceOf(lo);
+  int hiPiece = avrPieceOf(hi);
+  float below = max(lo, low.Scalar - variation);
+  float above = min(hi, high.Scalar + variation);
+  int belowPiece = avrPieceOf(below);
+  int abovePiece = avrPieceOf(above);
+  // How far below and above the samples' scalars s is taken to reach unseen: a range each
+  // side, whose largest tau is looked up once.
+  float from = low.Scalar;
+  int fromPiece = low.Piece;
+  float to = high.Scalar;
+  int toPiece = high.Piece;
   if (blocks.Kind >= float(AVR_BLOCK_SHARP))
   {
     if (avrSharpKnotIn(low.Scalar, high.Scalar, low.Piece, high.Piece))
     {
       return AVR_INFINITY;
     }
-    bool under = avrSharpKnotIn(lo, low.Scalar, low.Piece, low.Piece);
-    bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, high.Piece);
+    bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
+    bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
     if (under)
     {
-      hidden = avrBeyond(hidden, lo, low.Scalar, low.Piece, seen);
+      from = lo;
+      fromPiece = loPiece;
     }
     if (over)
     {
-      hidden = avrBeyond(hidden, high.Scalar, hi, high.Piece, seen);
+      to = hi;
+      toPiece = hiPiece;
     }
     // Across such a knot tau may also fall, to nothing: what the samples' tau would absorb
     // of the light from behind may get through.
     if (under || over)
     {
-      hidden = max(hidden, seen);
+      hidden = seen;
     }
   }
-  float below = max(lo, low.Scalar - variation);
-  float above = min(hi, high.Scalar + variation);
-  if (avrOnsetKnotIn(below, above, low.Piece, high.Piece))
+  // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
+  // range only where no sharp knot did.
+  if (avrOnsetKnotIn(below, above, belowPiece, abovePiece))
   {
-    hidden = avrBeyond(hidden, below, low.Scalar, low.Piece, seen);
-    hidden = avrBeyond(hidden, high.Scalar, above, high.Piece, seen);
+    if (below < from)
+    {
+      from = below;
+      fromPiece = belowPiece;
+    }
+    if (above > to)
+    {
+      to = above;
+      toPiece = abovePiece;
+    }
   }
-  return hidden;
+  hidden = avrBeyond(hidden, from, low.Scalar, fromPiece, low.Piece, seen);
+  return avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
@@ -244,8 +266,10 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
     vec3 g1 = avrIndexAt(ray, t + h);
     blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
   }
+  float below = low.Scalar - variation;
+  float above = high.Scalar + variation;
   if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) &&
-    !avrOnsetKnotIn(low.Scalar - variation, high.Scalar + variation, low.Piece, high.Piece))
+    !avrOnsetKnotIn(below, above, avrPieceOf(below), avrPieceOf(above)))
   {
     return 0.0;
   }
@@ -369,25 +393,50 @@ avrRayResult avrIntegrateBudget(avrRay ray)
       break;
     }
     ++result.Steps;
+    // Empty blocks are skipped in a loop of their own, each skip a step as before, so that a
+    // skip costs its few instructions and not a whole step's.
+    bool stop = false;
     float skipTo = clear ? avrEmptyBlockExit(ray, t) : t;
-    if (skipTo > t)
+    while (skipTo > t)
     {
       t = min(skipTo, ray.T1);
       haveA = false;
       haveB = false;
-      continue;
+      if (!(ray.T1 - t > roundOff))
+      {
+        stop = true;
+        break;
+      }
+      if (result.Steps >= avr_maxStepsPerRay)
+      {
+        result.Truncated = true;
+        stop = true;
+        break;
+      }
+      ++result.Steps;
+      skipTo = avrEmptyBlockExit(ray, t);
+    }
+    if (stop)
+    {
+      break;
     }
     float hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
-    if (!haveA)
+    // The step's ends that are not known (a at the start and after a skip, b but after a
+    // halving): one evaluation written out, run twice only where both are missing.
+    while (!haveA || !haveB)
     {
-      a = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t)));
+      avrPoint p = avrTransferAt(avrSampleScalar(avrIndexAt(ray, haveA ? t + hs : t)));
       ++result.Evaluations;
-      haveA = true;
-    }
-    if (!haveB)
-    {
-      b = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t + hs)));
-      ++result.Evaluations;
+      if (haveA)
+      {
+        b = p;
+        haveB = true;
+      }
+      else
+      {
+        a = p;
+        haveA = true;
+      }
     }
     m = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t + 0.5 * hs)));
     ++result.Evaluations;

@@ -15,6 +15,12 @@
 // Loops over a fixed few items are written out by hand here and in the integrators:
 // llvmpipe unrolls none and ends all of a shader's loops after 65535 iterations counted
 // together, which per-node loops would spend in a few thousand steps.
+//
+// What a step costs is the code it holds, taken or not: llvmpipe runs every branch of an if
+// (masking the lanes that do not take it), and a GPU's SIMD group runs every branch one of its
+// lanes takes. The integrators therefore find each piece once and reuse it, and write out
+// each kind of work once per iteration; a loop runs again only while one of its lanes needs
+// it.
 
 // Float round-off of sums of halved steps, relative to the ray length (the C++ core's
 // StepRoundOff, for single precision: some 16 units in the last place of t).
@@ -212,7 +218,10 @@ int avrSearchStep(int piece, int step, float s)
 }
 
 // The last piece whose start is <= s; the first piece reaches to -infinity. A binary search
-// over the 2^AVR_PIECE_SEARCH_STEPS rows, written out (up to 4096 pieces).
+// over the 2^AVR_PIECE_SEARCH_STEPS rows, written out (up to 4096 pieces). The C++ passes the
+// pieces of nearby samples as hints that save its searches; here there is none, for lanes of
+// a SIMD group run both sides of a choice (llvmpipe runs all of them) and a hint that holds
+// would save nothing.
 int avrPieceOf(float s)
 {
   int piece = 0;
@@ -252,13 +261,6 @@ int avrPieceOf(float s)
   return avrSearchStep(piece, 1, s);
 }
 
-// The piece s lies in where hint is not it (as avr::TransferFunction::PieceOf(s, hint)).
-int avrPieceOf(float s, int hint)
-{
-  bool holds = hint >= 0 && (hint == 0 || avrPieceTexel(hint, 0).x <= s) &&
-    s < avrPieceTexel(hint + 1, 0).x;
-  return holds ? hint : avrPieceOf(s);
-}
 
 // The transfer functions at s as the budget control reads them (avr::TransferFunction::Point):
 // tau and C, and the integrals of tau and C tau from the start of the piece s lies in.
@@ -369,12 +371,10 @@ float avrMaxTauRun(int piece, int level)
   return avrPieceTexel(piece, 5 + level / 4)[level - 4 * (level / 4)];
 }
 
-// The largest tau over [lo, hi] (lo <= hi): at an end, at a knot between, or the largest
-// MaxTau of the pieces wholly inside. The hints are as avrPieceOf's, for lo and hi.
-float avrMaxTau(float lo, float hi, int loHint, int hiHint)
+// The largest tau over [lo, hi] (lo <= hi, of the pieces first and last): at an end, at a
+// knot between, or the largest MaxTau of the pieces wholly inside.
+float avrMaxTau(float lo, float hi, int first, int last)
 {
-  int first = avrPieceOf(lo, loHint);
-  int last = avrPieceOf(hi, hiHint);
   float m = max(avrTauOnPiece(first, lo), avrTauOnPiece(last, hi));
   if (last > first)
   {
