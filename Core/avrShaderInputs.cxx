@@ -29,7 +29,8 @@ std::string ShaderDefines(const ShaderSwitches& s)
           << "#define AVR_NEAREST " << (s.Nearest ? 1 : 0) << "\n"
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
           << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n"
-          << "#define AVR_WHOLE_BOUNDS " << (s.WholeBounds ? 1 : 0) << "\n";
+          << "#define AVR_WHOLE_BOUNDS " << (s.WholeBounds ? 1 : 0) << "\n"
+          << "#define AVR_SHARP_KNOTS " << (s.SharpKnots ? 1 : 0) << "\n";
   if (s.IntegrationMethod != Method::Riemann)
   {
     defines << "#define AVR_COUPLED " << (s.IntegrationMethod == Method::Coupled ? 1 : 0) << "\n";
@@ -262,7 +263,6 @@ std::vector<ShaderUniform> ShaderUniforms(
     f("avr_texelMap", { t.TexelMap[0], t.TexelMap[1] }),
     f("avr_unitDistance", { static_cast<float>(t.UnitDistance) }),
     f("avr_blockCount", { float(t.BlockCount.x), float(t.BlockCount.y), float(t.BlockCount.z) }),
-    ShaderUniform{ "avr_sharpKnotCount", true, { static_cast<float>(t.SharpKnots) } },
     ShaderUniform{ "avr_blocks", true, { static_cast<float>(blockUnit) } },
     ShaderUniform{ "avr_transfer", true, { static_cast<float>(transferUnit) } },
   };

@@ -92,6 +92,7 @@ struct ShaderSwitches
   bool EvaluationOutput = false;
   bool WholeBounds = false; // the field is a brick of a larger dataset (Volume::SetWholeBounds)
   int PieceSearchSteps = 1; // ShaderTables::PieceSearchSteps
+  bool SharpKnots = false;  // ShaderTables::SharpKnots > 0: the guard reads the blocks
 };
 
 /// The #define lines the GLSL files are compiled with.

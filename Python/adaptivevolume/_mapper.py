@@ -283,7 +283,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         nearest = volume.GetProperty().GetInterpolationType() == 0
         declarations = _core.shader_declarations(
             s["IntegrationMethod"], s["ErrorControl"], s["RiemannPlacement"], nearest,
-            self._exact, self._evaluations, self._scene.piece_search_steps, self._sources)
+            self._exact, self._evaluations, self._scene.piece_search_steps,
+            self._scene.sharp_knots, self._sources)
         custom = _core.shader_custom_declarations(
             volume.GetShaderProperty().GetFragmentCustomUniforms().GetDeclarations())
         installed = (id(volume), declarations, custom)

@@ -469,6 +469,8 @@ PYBIND11_MODULE(_core, m)
     .def_property_readonly("piece_count", [](const ShaderScene& s) { return s.Tables.PieceCount; })
     .def_property_readonly(
       "piece_search_steps", [](const ShaderScene& s) { return s.Tables.PieceSearchSteps; })
+    .def_property_readonly(
+      "sharp_knots", [](const ShaderScene& s) { return s.Tables.SharpKnots > 0; })
     .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
     .def(
       "uniforms",
@@ -563,9 +565,10 @@ PYBIND11_MODULE(_core, m)
   m.def(
     "shader_declarations",
     [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,
-      int pieceSearchSteps, const py::dict& sources) {
+      int pieceSearchSteps, bool sharpKnots, const py::dict& sources) {
       avr::ShaderSwitches s;
       s.PieceSearchSteps = pieceSearchSteps;
+      s.SharpKnots = sharpKnots;
       s.IntegrationMethod = static_cast<avr::Method>(method);
       s.Control = static_cast<avr::ErrorControl>(control);
       s.Placement = static_cast<avr::RiemannPlacement>(placement);

@@ -257,15 +257,15 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
   // The samples with the least and the largest scalar.
   avrPoint low = a.Scalar < m.Scalar ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
   avrPoint high = a.Scalar > m.Scalar ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
-  // The block range is read only where a block of the step holds a sharp knot.
+  // The block range is read only where a block of the step holds a sharp knot; without sharp
+  // knots the reads are compiled out, since a branch not taken costs its code all the same.
   avrBlockRange blocks =
     avrBlockRange(-AVR_INFINITY, AVR_INFINITY, AVR_INFINITY, float(AVR_BLOCK_PLAIN));
-  if (avr_sharpKnotCount > 0)
-  {
-    vec3 g0 = avrIndexAt(ray, t);
-    vec3 g1 = avrIndexAt(ray, t + h);
-    blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
-  }
+#if AVR_SHARP_KNOTS
+  vec3 g0 = avrIndexAt(ray, t);
+  vec3 g1 = avrIndexAt(ray, t + h);
+  blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
+#endif
   float below = low.Scalar - variation;
   float above = high.Scalar + variation;
   if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) &&

@@ -4,8 +4,9 @@
 // Pasted by vtkAdaptiveVolumeMapper into VTK's ray-cast fragment shader after VTK's own
 // declarations (the in_* uniforms), with avrConstants.h and the mapper's own defines before it:
 // the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function
-// pieces: their texture holds 2^steps rows) and AVR_NO_SLOPE_BOUND (a block slope that bounds
-// nothing: nearest reconstruction jumps).
+// pieces: their texture holds 2^steps rows), AVR_NO_SLOPE_BOUND (a block slope that bounds
+// nothing: nearest reconstruction jumps) and AVR_SHARP_KNOTS (whether the transfer functions
+// have sharp knots, for which alone the guard reads the blocks).
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
 // 0 and 1 are the ends of the data range); lengths are dataset lengths, as the CPU path's world
@@ -60,7 +61,6 @@ uniform vec3 avr_blockCount;
 //   3: EmissionBefore, MaxTau      4: sharp and onset knots through the piece (SceneIndex)
 //   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
 uniform sampler2D avr_transfer;
-uniform int avr_sharpKnotCount; // sharp knots of the pieces: none, no block ranges to read
 
 // A ray clipped to the volume and to the depth buffer, in index coordinates (point i at i).
 struct avrRay
