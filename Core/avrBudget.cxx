@@ -486,8 +486,9 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
       break;
     }
     ++result.Steps;
-    // Empty blocks are skipped in a loop of their own, each skip a step as before, so that a
-    // skip costs its few instructions and not a whole step's (in the GLSL).
+    // Empty blocks are skipped in a loop of their own, each skip counted as a step, so that a
+    // skip costs its few instructions and not a whole step's (in the GLSL, which runs a step's
+    // every branch).
     bool stop = false;
     double skipTo = clear ? emptyBlockExit(scene, ray, t) : t;
     while (skipTo > t)

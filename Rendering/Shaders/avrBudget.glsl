@@ -393,7 +393,7 @@ avrRayResult avrIntegrateBudget(avrRay ray)
       break;
     }
     ++result.Steps;
-    // Empty blocks are skipped in a loop of their own, each skip a step as before, so that a
+    // Empty blocks are skipped in a loop of their own, each skip counted as a step, so that a
     // skip costs its few instructions and not a whole step's.
     bool stop = false;
     float skipTo = clear ? avrEmptyBlockExit(ray, t) : t;
