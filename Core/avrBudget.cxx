@@ -12,8 +12,9 @@
 // estimates may spend grows with the length travelled and with the opacity gathered, and
 // since the estimates are signed, errors of opposite signs cancel as they do along a ray.
 // Where the field's slope bound lets s reach a sharp knot that no sample shows, the step is
-// charged what may hide there, or halved. Empty blocks are skipped; nearest reconstruction is
-// integrated cell by cell, exactly.
+// charged what may hide there, or halved; where s may stray past an onset or a colour knot
+// unseen, it is charged what it may light there. A step with an optically thick segment is
+// halved. Empty blocks are skipped; nearest reconstruction is integrated cell by cell, exactly.
 //
 // The GPU mapper's GLSL is this algorithm, function by function and in the same order:
 // Rendering/Shaders/avrBudget.glsl. A fix here is owed there.
@@ -72,11 +73,12 @@ Segment segment(const TransferFunction& transfer, const TransferFunction::Point&
   return g;
 }
 
-// A step: its two segments combined, and their signed error (two segments against one, per
-// unit transmittance at its start).
+// A step: its two segments combined, the larger of their optical depths, and their signed
+// error (two segments against one, per unit transmittance at its start).
 struct Step
 {
   Segment Value;
+  double Thickest;
   double DepthError;
   glm::dvec3 EmittedError;
 };
@@ -90,6 +92,7 @@ Step evaluateStep(const TransferFunction& transfer, const TransferFunction::Poin
   step.Value.Depth = first.Depth + second.Depth;
   step.Value.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
   step.Value.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
+  step.Thickest = std::max(first.Depth, second.Depth);
   // The one segment over the whole step, for the estimate only. Where s runs one way its means
   // are the halves' weighted by their runs, and the difference of depths is a product of
   // differences: computed so, it keeps its digits in float as in double (the GLSL's decisions
@@ -200,8 +203,8 @@ StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3
   return blocks;
 }
 
-// True if a sharp (onset) knot lies between the scalars lo and hi, of the pieces loPiece and
-// hiPiece.
+// True if a sharp (onset, colour) knot lies between the scalars lo and hi, of the pieces
+// loPiece and hiPiece.
 bool sharpKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPiece)
 {
   return lo < hi &&
@@ -214,6 +217,28 @@ bool onsetKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPi
     scene.Index->OnsetKnotsThrough(hiPiece) != scene.Index->OnsetKnotsThrough(loPiece);
 }
 
+bool colorKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPiece)
+{
+  return lo < hi &&
+    scene.Index->ColorKnotsThrough(hiPiece) != scene.Index->ColorKnotsThrough(loPiece);
+}
+
+// How far the colour at the scalar s, of the piece \p piece, lies from the line through the
+// colours of the samples low and high (their piece's line where their scalars are one): the
+// largest channel. Over the samples' run the segment integrates the colour exactly; past it
+// the estimate extrapolates that line.
+double colorBend(const TransferFunction& transfer, const TransferFunction::Point& low,
+  const TransferFunction::Point& high, double s, int piece)
+{
+  const TransferFunction::Piece& at = transfer.GetPieces()[piece];
+  const double run = high.Scalar - low.Scalar;
+  const glm::dvec3 slope =
+    run > 0.0 ? (high.Color - low.Color) / run : transfer.GetPieces()[high.Piece].ColorSlope;
+  const glm::dvec3 bend =
+    glm::abs(at.Color + at.ColorSlope * (s - at.X) - high.Color - slope * (s - high.Scalar));
+  return std::max(bend.x, std::max(bend.y, bend.z));
+}
+
 // What s may do between the neighbouring samples u and v, a distance d apart, beyond what
 // they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
 // marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
@@ -222,7 +247,9 @@ bool onsetKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPi
 // halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
 // far as the step's samples vary (\p variation), and the tau it may reach there counts
 // whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
-// may fall as well as rise: the samples' tau is what may then go missing.
+// may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
+// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while
+// tau does not change: what it emits off that line, at the most tau there, is counted too.
 double beyond(const TransferFunction& transfer, double hidden, double from, double to,
   int fromPiece, int toPiece, double seen)
 {
@@ -307,6 +334,19 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
       toPiece = abovePiece;
     }
   }
+  // Measured: s crossing a colour function's first node between samples that all lay below
+  // it, in a saturated opacity, missed epsilon = 0.001 by 4.5 times.
+  const double colorBelow = std::max(lo, low.Scalar - AVR_COLOR_REACH * variation);
+  const double colorAbove = std::min(hi, high.Scalar + AVR_COLOR_REACH * variation);
+  const int colorBelowPiece = transfer.PieceOf(colorBelow, low.Piece);
+  const int colorAbovePiece = transfer.PieceOf(colorAbove, high.Piece);
+  if (colorKnotIn(scene, colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
+  {
+    const double bend = std::max(colorBend(transfer, low, high, colorBelow, colorBelowPiece),
+      colorBend(transfer, low, high, colorAbove, colorAbovePiece));
+    hidden = std::max(
+      hidden, transfer.MaxTau(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece) * bend);
+  }
   hidden = beyond(transfer, hidden, from, low.Scalar, fromPiece, low.Piece, seen);
   return beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
@@ -335,11 +375,13 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
     const glm::dvec3 g0 = ray.IndexAt(t), g1 = ray.IndexAt(t + h);
     blocks = stepBlocks(scene, glm::min(g0, g1), glm::max(g0, g1));
   }
+  // The colour's reach lies within the onset's.
   const double below = low.Scalar - variation;
   const double above = high.Scalar + variation;
-  if (!undefined && !blocks.Sharp &&
-    !onsetKnotIn(scene, below, above, scene.Transfer->PieceOf(below, low.Piece),
-      scene.Transfer->PieceOf(above, high.Piece)))
+  const int belowPiece = scene.Transfer->PieceOf(below, low.Piece);
+  const int abovePiece = scene.Transfer->PieceOf(above, high.Piece);
+  if (!undefined && !blocks.Sharp && !onsetKnotIn(scene, below, above, belowPiece, abovePiece) &&
+    !colorKnotIn(scene, below, above, belowPiece, abovePiece))
   {
     return 0.0;
   }
@@ -535,7 +577,9 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
     const double hidden = hiddenLight(scene, ray, t, hs, a, m, b);
     const double endT = T * (1.0 - step.Value.Absorbed);
     const double allowed = earned(budget, ray, t + hs, endT);
-    if (hs > floor && (std::isinf(hidden) || spent.With(step, T, hidden).Total() > allowed))
+    if (hs > floor &&
+      (step.Thickest > AVR_MAX_SEGMENT_DEPTH || std::isinf(hidden) ||
+        spent.With(step, T, hidden).Total() > allowed))
     {
       ++result.Rejections;
       // Halved: the middle sample is the new end.

@@ -36,9 +36,25 @@
 // (the pre-integrated segment rule is second order in the step).
 #define AVR_SEGMENT_RICHARDSON 3.0
 
+// Budget control: a step with a segment of more optical depth than this is halved. Light from
+// such a segment comes from its front, whose colour the line between its samples decides and
+// the estimate (two lines against one over the whole step) does not check. Measured on the
+// same 12,000 scenes: without it, three rays entering an alpha = 1 band in one step missed
+// epsilon = 0.001 by up to 2 times; at 2, none did, and the benchmark's scenes took the same
+// evaluations (0.4% more on the alpha = 1 band at epsilon = 0.001).
+#define AVR_MAX_SEGMENT_DEPTH 2.0
+
 // Budget control: s runs one way over a step where its runs over the two halves add up to at
 // least this fraction of the longer: the whole step's means then follow from the halves'.
 #define AVR_ONE_WAY 0.1
+
+// Budget control: how far s is taken to stray unseen past a colour knot, as a share of how far
+// it is taken to stray past an onset knot (the samples' differences). Measured on 12,000
+// random scenes (epsilon 0.01 to 0.001): before colour knots were counted (and before
+// AVR_MAX_SEGMENT_DEPTH), 20 scenes missed epsilon, by up to 4.5 times; at 0.5, 2 (by up to
+// 1.46 times, at kinks of s, not colour), with 9-18% more evaluations on the MRI heads' smooth
+// preset and none more on the other benchmark scenes.
+#define AVR_COLOR_REACH 0.5
 
 // Budget control: after a step, the next one doubles where what was unspent before it is this
 // many times what it spent.

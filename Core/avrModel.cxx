@@ -807,18 +807,21 @@ bool MakeRay(const Volume& volume, const glm::dvec3& origin, const glm::dvec3& d
 void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
 {
   this->BlockCount = field.GetBlockCount();
-  double steepest = 0.0; // the field's largest finite slope bound
+  double steepest = 0.0;                         // the field's largest finite slope bound
+  double lowest = Infinity, highest = -Infinity; // the field's scalar range
   for (int z = 0; z < this->BlockCount.z; ++z)
   {
     for (int y = 0; y < this->BlockCount.y; ++y)
     {
       for (int x = 0; x < this->BlockCount.x; ++x)
       {
-        const double slope = field.GetBlock({ x, y, z }).MaxSlope;
-        if (std::isfinite(slope))
+        const BlockRange& b = field.GetBlock({ x, y, z });
+        if (std::isfinite(b.MaxSlope))
         {
-          steepest = std::max(steepest, slope);
+          steepest = std::max(steepest, b.MaxSlope);
         }
+        lowest = std::min(lowest, b.MinScalar);
+        highest = std::max(highest, b.MaxScalar);
       }
     }
   }
@@ -835,18 +838,28 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
       -std::expm1(-p.MaxTau * voxel) >
       AVR_SHARP_COLOR_CHANGE;
   };
+  // Values of two pieces that differ by less than this share are one value computed twice (the
+  // pieces are read at their quarter points).
+  constexpr double roundOff = 1e-12;
   this->SharpThrough.assign(1, 0);
   this->OnsetThrough.assign(1, 0);
+  this->ColorThrough.assign(1, 0);
   for (size_t i = 1; i < pieces.size(); ++i)
   {
     const TransferFunction::Piece& p = pieces[i];
     const TransferFunction::Piece& last = pieces[i - 1];
-    const bool jump = std::abs(p.Tau - last.EndTau) > 1e-12 * (1.0 + p.Tau);
+    const bool jump = std::abs(p.Tau - last.EndTau) > roundOff * (1.0 + p.Tau);
     const bool sharp = jump || p.TauSlope > sharpSlope || last.TauSlope > sharpSlope ||
       sharpColor(p) || sharpColor(last);
     const bool onset = !sharp && (last.MaxTau == 0.0) != (p.MaxTau == 0.0);
+    // s cannot stray past a knot at or beyond the ends of the field's range.
+    const bool color = !sharp && lowest < p.X && p.X < highest &&
+      (last.MaxTau > 0.0 || p.MaxTau > 0.0) &&
+      glm::any(glm::greaterThan(glm::abs(p.ColorSlope - last.ColorSlope),
+        roundOff * (glm::abs(p.ColorSlope) + glm::abs(last.ColorSlope))));
     this->SharpThrough.push_back(this->SharpThrough.back() + (sharp ? 1 : 0));
     this->OnsetThrough.push_back(this->OnsetThrough.back() + (onset ? 1 : 0));
+    this->ColorThrough.push_back(this->ColorThrough.back() + (color ? 1 : 0));
   }
   this->Kinds.clear();
   for (int z = 0; z < this->BlockCount.z; ++z)

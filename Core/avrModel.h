@@ -314,7 +314,9 @@ struct Sample
 /// which tau changes by more than AVR_SHARP_DEPTH_CHANGE per voxel of travel at the field's
 /// steepest slope, or are jumps of tau: features that s can cross or reach between samples
 /// however close. Onset knots, where the opacity sets in from zero, start what samples that
-/// all see nothing may miss, such as a thin shell of faint material.
+/// all see nothing may miss, such as a thin shell of faint material. Colour knots, where the
+/// colour's slope changes on pieces that emit, within the field's scalar range, start colours
+/// that samples on one side of them do not show (sharp knots are not colour knots).
 class SceneIndex
 {
 public:
@@ -328,10 +330,11 @@ public:
       ->Kinds[(static_cast<size_t>(b.z) * this->BlockCount.y + b.y) * this->BlockCount.x + b.x];
   }
 
-  /// How many sharp (onset) knots the pieces' starts 1..piece hold: a knot lies between the
-  /// pieces of two scalars where these counts differ.
+  /// How many sharp (onset, colour) knots the pieces' starts 1..piece hold: a knot lies
+  /// between the pieces of two scalars where these counts differ.
   int SharpKnotsThrough(int piece) const { return this->SharpThrough[piece]; }
   int OnsetKnotsThrough(int piece) const { return this->OnsetThrough[piece]; }
+  int ColorKnotsThrough(int piece) const { return this->ColorThrough[piece]; }
   bool HasSharpKnots() const { return this->SharpThrough.back() > 0; }
   bool HasOnsetKnots() const { return this->OnsetThrough.back() > 0; }
 
@@ -340,6 +343,7 @@ private:
   std::vector<unsigned char> Kinds;
   std::vector<int> SharpThrough; // per piece of the transfer functions
   std::vector<int> OnsetThrough;
+  std::vector<int> ColorThrough;
 };
 
 /// The field and transfer functions a ray is integrated through, and their index.

@@ -30,7 +30,8 @@ std::string ShaderDefines(const ShaderSwitches& s)
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
           << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n"
           << "#define AVR_WHOLE_BOUNDS " << (s.WholeBounds ? 1 : 0) << "\n"
-          << "#define AVR_SHARP_KNOTS " << (s.SharpKnots ? 1 : 0) << "\n";
+          << "#define AVR_SHARP_KNOTS " << (s.SharpKnots ? 1 : 0) << "\n"
+          << "#define AVR_COLOR_KNOTS " << (s.ColorKnots ? 1 : 0) << "\n";
   if (s.IntegrationMethod != Method::Riemann)
   {
     defines << "#define AVR_COUPLED " << (s.IntegrationMethod == Method::Coupled ? 1 : 0) << "\n";
@@ -157,7 +158,8 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
       float(p.EndTau), float(p.EmissionBefore.r / span), float(p.EmissionBefore.g / span),
       float(p.EmissionBefore.b / span), float(p.MaxTau),
       float(scene.Index->SharpKnotsThrough(static_cast<int>(k))),
-      float(scene.Index->OnsetKnotsThrough(static_cast<int>(k))), 0.0f, 0.0f };
+      float(scene.Index->OnsetKnotsThrough(static_cast<int>(k))),
+      float(scene.Index->ColorKnotsThrough(static_cast<int>(k))), 0.0f };
     std::copy(texels, texels + 20, row);
     for (size_t level = 0; level < maxTau.size(); ++level)
     {
@@ -165,6 +167,7 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
     }
   }
   t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
+  t.ColorKnots = scene.Index->ColorKnotsThrough(t.PieceCount - 1);
   const double texelUnit = ShaderTexelUnit(field.GetScalarType());
   t.TexelMap[0] = static_cast<float>(texelUnit / span);
   t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;

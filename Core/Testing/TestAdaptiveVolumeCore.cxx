@@ -422,6 +422,21 @@ void HardCases()
     cases.push_back({ "rays starting inside the volume", v, t, rays });
   }
 
+  {
+    // s peaks between samples past a colour knot none of them reaches: black up to 0.78,
+    // brightening above it, in a faint constant opacity, so that the samples show no light.
+    Volume v = MakeVolume(glm::ivec3(n), zero, one, [](const glm::dvec3& p) {
+      return 0.3 + 0.5 * std::exp(-0.5 * (p.x - 19.3) * (p.x - 19.3) / (1.5 * 1.5));
+    });
+    TransferFunction t = MakeTransfer({ { 0.0, 0.02 }, { 1.0, 0.02 } },
+      { { 0.0, glm::dvec3(0.0) }, { 0.78, glm::dvec3(0.0) }, { 0.88, one } });
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (int i = 0; i < 40; ++i)
+      rays.push_back({ glm::dvec3(-3.0 + u(random), 19.5 + 5 * u(random), 19.5 + 5 * u(random)),
+        glm::dvec3(1.0, 0.3 * u(random), 0.3 * u(random)) });
+    cases.push_back({ "a colour only the field's peaks reach, between samples", v, t, rays });
+  }
+
   for (const Case& c : cases)
   {
     for (double eps : { 0.005, 1e-4 })

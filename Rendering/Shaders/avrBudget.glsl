@@ -54,11 +54,12 @@ avrSegment avrSegmentOf(avrPoint p, avrPoint q, float len)
   return g;
 }
 
-// A step: its two segments combined, and their signed error (two segments against one, per
-// unit transmittance at its start).
+// A step: its two segments combined, the larger of their optical depths, and their signed
+// error (two segments against one, per unit transmittance at its start).
 struct avrStep
 {
   avrSegment Value;
+  float Thickest;
   float DepthError;
   vec3 EmittedError;
 };
@@ -71,6 +72,7 @@ avrStep avrEvaluateStep(avrPoint a, avrPoint m, avrPoint b, float h)
   step.Value.Depth = first.Depth + second.Depth;
   step.Value.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
   step.Value.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
+  step.Thickest = max(first.Depth, second.Depth);
   // The one segment over the whole step, for the estimate only. Where s runs one way its means
   // are the halves' weighted by their runs, and the difference of depths is a product of
   // differences: computed so, it keeps its digits in float as in double (the GLSL's decisions
@@ -143,8 +145,8 @@ float avrEarned(float budget, avrRay ray, float t, float T)
     (1.0 - AVR_LENGTH_SHARE) * (1.0 - T));
 }
 
-// True if a sharp (onset) knot lies between the scalars lo and hi, of the pieces loPiece and
-// hiPiece.
+// True if a sharp (onset, colour) knot lies between the scalars lo and hi, of the pieces
+// loPiece and hiPiece.
 bool avrSharpKnotIn(float lo, float hi, int loPiece, int hiPiece)
 {
   return lo < hi && avrPieceTexel(hiPiece, 4).x != avrPieceTexel(loPiece, 4).x;
@@ -155,6 +157,24 @@ bool avrOnsetKnotIn(float lo, float hi, int loPiece, int hiPiece)
   return lo < hi && avrPieceTexel(hiPiece, 4).y != avrPieceTexel(loPiece, 4).y;
 }
 
+bool avrColorKnotIn(float lo, float hi, int loPiece, int hiPiece)
+{
+  return lo < hi && avrPieceTexel(hiPiece, 4).z != avrPieceTexel(loPiece, 4).z;
+}
+
+// How far the colour at the scalar s, of the piece piece, lies from the line through the
+// colours of the samples low and high (their piece's line where their scalars are one): the
+// largest channel. Over the samples' run the segment integrates the colour exactly; past it
+// the estimate extrapolates that line.
+float avrColorBend(avrPoint low, avrPoint high, float s, int piece)
+{
+  float run = high.Scalar - low.Scalar;
+  vec3 slope = run > 0.0 ? (high.Color - low.Color) / run : avrPieceTexel(high.Piece, 2).rgb;
+  vec3 at = avrPieceTexel(piece, 1).rgb + avrPieceTexel(piece, 2).rgb * (s - avrPieceTexel(piece, 0).x);
+  vec3 bend = abs(at - high.Color - slope * (s - high.Scalar));
+  return max(bend.x, max(bend.y, bend.z));
+}
+
 // What s may do between the neighbouring samples u and v, a distance d apart, beyond what
 // they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
 // marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
@@ -163,7 +183,9 @@ bool avrOnsetKnotIn(float lo, float hi, int loPiece, int hiPiece)
 // halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
 // far as the step's samples vary (variation), and the tau it may reach there counts
 // whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
-// may fall as well as rise: the samples' tau is what may then go missing.
+// may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
+// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while
+// tau does not change: what it emits off that line, at the most tau there, is counted too.
 float avrBeyond(float hidden, float from, float to, int fromPiece, int toPiece, float seen)
 {
   return from < to ? max(hidden, avrMaxTau(from, to, fromPiece, toPiece) - seen) : hidden;
@@ -241,6 +263,18 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
       toPiece = abovePiece;
     }
   }
+#if AVR_COLOR_KNOTS
+  float colorBelow = max(lo, low.Scalar - AVR_COLOR_REACH * variation);
+  float colorAbove = min(hi, high.Scalar + AVR_COLOR_REACH * variation);
+  int colorBelowPiece = avrPieceOf(colorBelow);
+  int colorAbovePiece = avrPieceOf(colorAbove);
+  if (avrColorKnotIn(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
+  {
+    float bend = max(avrColorBend(low, high, colorBelow, colorBelowPiece),
+      avrColorBend(low, high, colorAbove, colorAbovePiece));
+    hidden = max(hidden, avrMaxTau(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece) * bend);
+  }
+#endif
   hidden = avrBeyond(hidden, from, low.Scalar, fromPiece, low.Piece, seen);
   return avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
@@ -266,10 +300,18 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
   vec3 g1 = avrIndexAt(ray, t + h);
   blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
 #endif
+  // The colour's reach lies within the onset's. Without colour knots in the data's range the
+  // colour's code is compiled out, like the block reads.
   float below = low.Scalar - variation;
   float above = high.Scalar + variation;
+  int belowPiece = avrPieceOf(below);
+  int abovePiece = avrPieceOf(above);
+  bool colorKnot = false;
+#if AVR_COLOR_KNOTS
+  colorKnot = avrColorKnotIn(below, above, belowPiece, abovePiece);
+#endif
   if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) &&
-    !avrOnsetKnotIn(below, above, avrPieceOf(below), avrPieceOf(above)))
+    !avrOnsetKnotIn(below, above, belowPiece, abovePiece) && !colorKnot)
   {
     return 0.0;
   }
@@ -445,7 +487,8 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     float endT = T * (1.0 - step.Value.Absorbed);
     float allowed = avrEarned(budget, ray, t + hs, endT);
     if (hs > floorStep &&
-      (hidden >= AVR_INFINITY || avrTotal(avrWith(spent, step, T, hidden)) > allowed))
+      (step.Thickest > AVR_MAX_SEGMENT_DEPTH || hidden >= AVR_INFINITY ||
+        avrTotal(avrWith(spent, step, T, hidden)) > allowed))
     {
       ++result.Rejections;
       // Halved: the middle sample is the new end.

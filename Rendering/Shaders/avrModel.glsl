@@ -5,8 +5,9 @@
 // declarations (the in_* uniforms), with avrConstants.h and the mapper's own defines before it:
 // the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function
 // pieces: their texture holds 2^steps rows), AVR_NO_SLOPE_BOUND (a block slope that bounds
-// nothing: nearest reconstruction jumps) and AVR_SHARP_KNOTS (whether the transfer functions
-// have sharp knots, for which alone the guard reads the blocks).
+// nothing: nearest reconstruction jumps), AVR_SHARP_KNOTS (whether the transfer functions
+// have sharp knots, for which alone the guard reads the blocks) and AVR_COLOR_KNOTS (whether
+// they have colour knots within the data's range, past which alone it looks for colour).
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
 // 0 and 1 are the ends of the data range); lengths are dataset lengths, as the CPU path's world
@@ -58,7 +59,7 @@ uniform vec3 avr_blockCount;
 // The transfer functions' pieces, a row each (avr::TransferFunction::Piece, in table
 // coordinates; rows past the last hold X = 1e30):
 //   0: X, Alpha, Slope, Tau        1: Color, TauBefore      2: ColorSlope, EndTau
-//   3: EmissionBefore, MaxTau      4: sharp and onset knots through the piece (SceneIndex)
+//   3: EmissionBefore, MaxTau      4: sharp, onset and colour knots through the piece (SceneIndex)
 //   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
 uniform sampler2D avr_transfer;
 

@@ -10,9 +10,11 @@ interpolation, parallel or perspective cameras, some inside the volume. For each
 must give finite premultiplied pixels (0 <= rgb <= alpha <= 1) and keep epsilon (the GL path
 epsilon + its float floor) on at least MIN_KEPT of the rays the reference covers.
 
-    TestRandomScenes.py [--scenes N | --scene K] [--seed S] [--pixels P] [--no-gl]
+    TestRandomScenes.py [--scenes N | --scene K | --cases S:K,... | --once-missed] [--seed S]
+                        [--pixels P] [--no-gl]
 
-The tests run a few dozen scenes; Testing/run-random-scenes.sh runs a thousand.
+The tests run a few dozen scenes and those that once missed; Testing/run-random-scenes.sh runs
+a thousand.
 """
 import argparse
 import sys
@@ -37,30 +39,30 @@ CPU_TOLERANCES = (0.01, 0.005, 0.001)
 GL_TOLERANCES = (0.01, 0.005)
 TYPES = (np.uint8, np.int8, np.uint16, np.int16, np.int32, np.float32, np.float64)
 TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty")
-# Scenes (seed, index) whose misses are known and not yet fixed: reported, not counted. Most
-# are the budget control's estimate (two segments against one, second order) fooled where s(t)
-# bends within a step, at cell faces, in a way both agree on (README, Known limits).
+# Scenes (seed, index) whose misses are known and not yet fixed: reported, not counted (README,
+# Known limits).
 KNOWN_MISSES = {
-    (1, 212): "a ramp on a 5x4x12 int16 grid, camera inside (CPU eps 0.001: 0.0022 on 6 of 576 "
-              "rays, and still 0.0019 at eps 0.0005: steps of 2-3 cells over kinks)",
-    (1, 344): "a sampled curve on an 11x6x5 uint8 grid, camera inside (CPU eps 0.005: 0.0052 "
-              "on 1 of 576 rays; GL eps 0.01: 0.0104)",
     (1, 426): "GL: a ray grazing the box's silhouette within the rasteriser's sub-pixel "
               "precision gets no fragment (seen: nothing drawn there), in a dense band (0.135 "
               "on 1 of 215 rays)",
     (1, 912): "GL: int8 scalars reaching -128, which GL's signed texels hold as -127 (the "
               "mapper warns): 0.011 on 1 of 23 rays",
-    (1, 943): "a sampled curve on 15x14x15 float64 (CPU eps 0.001: 0.00105 on 1 of 443 rays)",
-    (2, 167): "a 256-node curve on int32 data (CPU eps 0.001: 0.00125 on 1 of 470 rays)",
-    (952, 6): "a 256-node curve on a 4x2x4 int32 grid, s swinging half its range within a step "
-              "(CPU and GL eps 0.005: 0.0065 on 1 of 69 rays)",
     (2, 256): "GL: a ray clipping a corner of the box over less than a voxel, which VTK's ray "
               "set-up drops as for the stock mapper (0.048 on 1 of 214 rays)",
-    (3, 62): "a 256-node curve, camera inside (CPU eps 0.001: 0.0015)",
     (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
               "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
               "with the stock mapper (0.153 on 30% of the rays)",
+    (7, 691): "a 256-node curve on a 14x9x13 int32 grid (CPU eps 0.001: 0.0015 on 1 of 189 "
+              "rays): s kinks within a step where tau changes fast, and the step's two "
+              "segments and its one agree while both are wrong",
+    (12, 965): "a sampled curve on a 5x6x12 int8 grid (CPU eps 0.001: 0.0014 on 1 of 524 "
+               "rays), as (7, 691)",
 }
+# Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
+# past colour knots unseen, and rays entering an alpha = 1 band in one thick step.
+ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (952, 6), (3, 62), (4, 525), (4, 638),
+               (5, 473), (5, 557), (5, 945), (6, 356), (6, 485), (7, 844), (7, 872), (7, 904),
+               (8, 182), (8, 295), (9, 216), (10, 376))
 
 
 def random_field(rng, dims):
@@ -249,28 +251,40 @@ def main():
     parser.add_argument("--scene", type=int, help="this scene only (to look at one again)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--pixels", type=int, default=24)
+    parser.add_argument("--cases", help="these scenes only, as seed:index pairs separated by "
+                        "commas")
+    parser.add_argument("--once-missed", action="store_true",
+                        help="the scenes that once missed epsilon (ONCE_MISSED)")
     parser.add_argument("--no-gl", action="store_true", help="the CPU path only")
     args = parser.parse_args()
     gl = None if args.no_gl else GLPath(args.pixels)
     start = time.time()
     failed, known, rays = 0, 0, 0
-    indices = [args.scene] if args.scene is not None else range(args.scenes)
-    for index in indices:
-        failures, covered = run_scene(index, args.seed, args.pixels, gl)
+    if args.once_missed:
+        scenes = list(ONCE_MISSED)
+    elif args.cases:
+        scenes = [tuple(int(n) for n in case.split(":")) for case in args.cases.split(",")]
+    else:
+        indices = [args.scene] if args.scene is not None else range(args.scenes)
+        scenes = [(args.seed, index) for index in indices]
+    for seed, index in scenes:
+        failures, covered = run_scene(index, seed, args.pixels, gl)
         rays += covered
-        miss = KNOWN_MISSES.get((args.seed, index))
+        miss = KNOWN_MISSES.get((seed, index))
         if miss is not None:
             known += 1
             print("KNOWN  scene %d (seed %d): %s; %s" % (
-                index, args.seed, miss, "missed again" if failures else
+                index, seed, miss, "missed again" if failures else
                 "now passes: take it off KNOWN_MISSES"))
             continue
         failed += 1 if failures else 0
         for line in failures:
             print("FAILED " + line)
         sys.stdout.flush()
-    print("%d of %d random scenes (seed %d, %d covered rays, %s) passed in %.0f s, %d known "
-          "misses apart" % (len(indices) - failed - known, len(indices), args.seed, rays,
+    print("%d of %d random scenes (%s, %d covered rays, %s) passed in %.0f s, %d known "
+          "misses apart" % (len(scenes) - failed - known, len(scenes),
+                            "listed" if args.cases or args.once_missed else
+                            "seed %d" % args.seed, rays,
                             "CPU path only" if gl is None else "CPU and GL paths",
                             time.time() - start, known))
     return 1 if failed else 0
