@@ -52,7 +52,7 @@ KNOWN_MISSES = {
     (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
               "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
               "with the stock mapper (0.153 on 30% of the rays)",
-    (7, 691): "a 256-node curve on a 14x9x13 int32 grid (CPU eps 0.001: 0.0015 on 1 of 189 "
+    (7, 691): "a sampled curve on a 14x9x13 int32 grid (CPU eps 0.001: 0.0015 on 1 of 189 "
               "rays): s kinks within a step where tau changes fast, and the step's two "
               "segments and its one agree while both are wrong",
     (12, 965): "a sampled curve on a 5x6x12 int8 grid (CPU eps 0.001: 0.0014 on 1 of 524 "
@@ -275,6 +275,7 @@ def main():
             known += 1
             print("KNOWN  scene %d (seed %d): %s; %s" % (
                 index, seed, miss, "missed again" if failures else
+                "not run (CPU path only)" if gl is None and miss.startswith("GL:") else
                 "now passes: take it off KNOWN_MISSES"))
             continue
         failed += 1 if failures else 0
