@@ -335,17 +335,21 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
     }
   }
   // Measured: s crossing a colour function's first node between samples that all lay below
-  // it, in a saturated opacity, missed epsilon = 0.001 by 4.5 times.
-  const double colorBelow = std::max(lo, low.Scalar - AVR_COLOR_REACH * variation);
-  const double colorAbove = std::min(hi, high.Scalar + AVR_COLOR_REACH * variation);
-  const int colorBelowPiece = transfer.PieceOf(colorBelow, low.Piece);
-  const int colorAbovePiece = transfer.PieceOf(colorAbove, high.Piece);
-  if (colorKnotIn(scene, colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
+  // it, in a saturated opacity, missed epsilon = 0.001 by 4.5 times. Without colour knots
+  // there is nothing to look for (the GLSL compiles this out: AVR_COLOR_KNOTS).
+  if (scene.Index->HasColorKnots())
   {
-    const double bend = std::max(colorBend(transfer, low, high, colorBelow, colorBelowPiece),
-      colorBend(transfer, low, high, colorAbove, colorAbovePiece));
-    hidden = std::max(
-      hidden, transfer.MaxTau(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece) * bend);
+    const double colorBelow = std::max(lo, low.Scalar - AVR_COLOR_REACH * variation);
+    const double colorAbove = std::min(hi, high.Scalar + AVR_COLOR_REACH * variation);
+    const int colorBelowPiece = transfer.PieceOf(colorBelow, low.Piece);
+    const int colorAbovePiece = transfer.PieceOf(colorAbove, high.Piece);
+    if (colorKnotIn(scene, colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
+    {
+      const double bend = std::max(colorBend(transfer, low, high, colorBelow, colorBelowPiece),
+        colorBend(transfer, low, high, colorAbove, colorAbovePiece));
+      hidden = std::max(
+        hidden, transfer.MaxTau(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece) * bend);
+    }
   }
   hidden = beyond(transfer, hidden, from, low.Scalar, fromPiece, low.Piece, seen);
   return beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);

@@ -337,6 +337,7 @@ public:
   int ColorKnotsThrough(int piece) const { return this->ColorThrough[piece]; }
   bool HasSharpKnots() const { return this->SharpThrough.back() > 0; }
   bool HasOnsetKnots() const { return this->OnsetThrough.back() > 0; }
+  bool HasColorKnots() const { return this->ColorThrough.back() > 0; }
 
 private:
   glm::ivec3 BlockCount{ 0 };
