@@ -16,11 +16,12 @@
 // scaled by that, so n bricks leave less than fraction * tolerance / (1 - fraction * tolerance).
 #define AVR_TERMINATION_FRACTION 0.25
 
-// Budget control: of the tolerance, the share its estimates may spend, the rest being margin
-// for their own error. Measured: at 1, up to 0.5% of the rays of an MRI head exceeded epsilon
-// at epsilon = 0.01 and 0.001 (steps of 2 voxels passing over a thin layer whose samples
-// happened to agree).
-#define AVR_BUDGET_SAFETY 0.5
+// Budget control: of the tolerance (less what early termination leaves), the share the
+// estimates may spend. Measured on 12,000 random scenes at epsilon 0.01 to 0.001: at 1 with
+// each step's own estimate alone, 10 scenes missed epsilon = 0.001, by up to 2.7 times (at
+// 0.5, 2); with the window across each step's start estimated too (avrBudget.cxx), none did,
+// and the benchmark's MRI heads, which missed at 1 before the guard, keep epsilon.
+#define AVR_BUDGET_SAFETY 1.0
 
 // Budget control: the share of the budget earned in proportion to the length travelled; the
 // rest is earned in proportion to the opacity gathered, so that the steps which make the

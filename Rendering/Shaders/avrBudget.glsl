@@ -54,56 +54,87 @@ avrSegment avrSegmentOf(avrPoint p, avrPoint q, float len)
   return g;
 }
 
-// A step: its two segments combined, the larger of their optical depths, and their signed
-// error (two segments against one, per unit transmittance at its start).
-struct avrStep
+// Two neighbouring segments, of lengths d1 and d2, as one.
+avrSegment avrCombined(avrSegment first, avrSegment second, float d1, float d2)
 {
-  avrSegment Value;
-  float Thickest;
-  float DepthError;
-  vec3 EmittedError;
+  avrSegment g;
+  g.Tau = (d1 * first.Tau + d2 * second.Tau) / (d1 + d2);
+  g.Emission = (d1 * first.Emission + d2 * second.Emission) / (d1 + d2);
+  g.Depth = first.Depth + second.Depth;
+  g.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
+  g.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
+  return g;
+}
+
+// The signed error of two neighbouring segments, p to q and q to r (lengths d1 and d2), from
+// the one segment p to r against them (per unit transmittance at p).
+struct avrEstimate
+{
+  float Depth;
+  vec3 Emitted;
 };
 
-avrStep avrEvaluateStep(avrPoint a, avrPoint m, avrPoint b, float h)
+float avrMagnitude(avrEstimate e)
 {
-  avrSegment first = avrSegmentOf(a, m, 0.5 * h);
-  avrSegment second = avrSegmentOf(m, b, 0.5 * h);
-  avrStep step;
-  step.Value.Depth = first.Depth + second.Depth;
-  step.Value.Absorbed = 1.0 - (1.0 - first.Absorbed) * (1.0 - second.Absorbed);
-  step.Value.Emitted = first.Emitted + (1.0 - first.Absorbed) * second.Emitted;
-  step.Thickest = max(first.Depth, second.Depth);
-  // The one segment over the whole step, for the estimate only. Where s runs one way its means
-  // are the halves' weighted by their runs, and the difference of depths is a product of
-  // differences: computed so, it keeps its digits in float as in double (the GLSL's decisions
-  // then follow the C++'s). Its absorption follows from the two segments' to first order in
-  // that difference.
-  float run1 = m.Scalar - a.Scalar;
-  float run2 = b.Scalar - m.Scalar;
+  vec3 c = abs(e.Emitted);
+  return abs(e.Depth) + max(c.x, max(c.y, c.z));
+}
+
+avrEstimate avrEstimateOf(avrSegment first, avrSegment second, avrPoint p, avrPoint q,
+  avrPoint r, float d1, float d2)
+{
+  avrSegment two = avrCombined(first, second, d1, d2);
+  // Where s runs one way the one segment's means are the two's weighted by their runs, and
+  // the difference of depths is a product of differences: computed so, it keeps its digits in
+  // float as in double (the GLSL's decisions then follow the C++'s). Its absorption follows
+  // from the two segments' to first order in that difference.
+  float run1 = q.Scalar - p.Scalar;
+  float run2 = r.Scalar - q.Scalar;
   float tau;
-  float gap; // the whole step's mean tau, and its depth less the two segments'
+  float gap; // the one segment's mean tau, and its depth less the two segments'
   vec3 emission;
   if (abs(run1 + run2) > AVR_ONE_WAY * max(abs(run1), abs(run2)))
   {
     tau = (run1 * first.Tau + run2 * second.Tau) / (run1 + run2);
     emission = (run1 * first.Emission + run2 * second.Emission) / (run1 + run2);
-    gap = 0.5 * h * (run1 - run2) * (first.Tau - second.Tau) / (run1 + run2);
+    // (d1 + d2) tau - d1 tau1 - d2 tau2, written so that equal halves take one product.
+    gap = (d1 * (run1 - run2) + (d2 - d1) * run1) * (first.Tau - second.Tau) / (run1 + run2);
   }
   else
   {
-    avrSegmentMeans(a, b, tau, emission);
-    gap = tau * h - step.Value.Depth;
+    avrSegmentMeans(p, r, tau, emission);
+    gap = tau * (d1 + d2) - two.Depth;
   }
-  float depth = step.Value.Depth + gap;
-  float absorbed = clamp(1.0 - (1.0 - step.Value.Absorbed) * (1.0 - gap), 0.0, 1.0);
+  float depth = two.Depth + gap;
+  float absorbed = clamp(1.0 - (1.0 - two.Absorbed) * (1.0 - gap), 0.0, 1.0);
   // Premultiplied: no channel above the absorption (a mean of tau that cancelled to nearly
   // nothing would otherwise divide the emission's round-off into a colour).
   vec3 emitted = tau > 0.0
-    ? clamp(absorbed * (emission / tau) + avrGradientWeight(depth, absorbed) * (b.Color - a.Color),
+    ? clamp(absorbed * (emission / tau) + avrGradientWeight(depth, absorbed) * (r.Color - p.Color),
         vec3(0.0), vec3(absorbed))
     : vec3(0.0);
-  step.DepthError = -gap / AVR_SEGMENT_RICHARDSON;
-  step.EmittedError = (step.Value.Emitted - emitted) / AVR_SEGMENT_RICHARDSON;
+  return avrEstimate(-gap / AVR_SEGMENT_RICHARDSON, (two.Emitted - emitted) / AVR_SEGMENT_RICHARDSON);
+}
+
+// A step: its two segments, them combined, the larger of their optical depths, and its
+// signed error (per unit transmittance at its start).
+struct avrStep
+{
+  avrSegment First;
+  avrSegment Second;
+  avrSegment Value;
+  float Thickest;
+  avrEstimate Error;
+};
+
+avrStep avrEvaluateStep(avrPoint a, avrPoint m, avrPoint b, float h)
+{
+  avrStep step;
+  step.First = avrSegmentOf(a, m, 0.5 * h);
+  step.Second = avrSegmentOf(m, b, 0.5 * h);
+  step.Value = avrCombined(step.First, step.Second, 0.5 * h, 0.5 * h);
+  step.Thickest = max(step.First.Depth, step.Second.Depth);
+  step.Error = avrEstimateOf(step.First, step.Second, a, m, b, 0.5 * h, 0.5 * h);
   return step;
 }
 
@@ -127,10 +158,9 @@ float avrTotal(avrSpending s)
 // The spending with a step of transmittance T at its start added.
 avrSpending avrWith(avrSpending s, avrStep step, float T, float hidden)
 {
-  vec3 e = abs(step.EmittedError);
-  s.Magnitudes += T * (abs(step.DepthError) + max(e.x, max(e.y, e.z)));
-  s.Depth += T * step.DepthError;
-  s.Emitted += T * step.EmittedError;
+  s.Magnitudes += T * avrMagnitude(step.Error);
+  s.Depth += T * step.Error.Depth;
+  s.Emitted += T * step.Error.Emitted;
   s.Hidden += T * hidden;
   return s;
 }
@@ -426,6 +456,11 @@ avrRayResult avrIntegrateBudget(avrRay ray)
   avrPoint b;
   bool haveA = false;
   bool haveB = false;
+  // The last step's middle sample and its second segment, up to a: the window across a.
+  avrPoint lastMiddle;
+  avrSegment lastSecond = avrSegment(0.0, vec3(0.0), 0.0, 0.0, vec3(0.0));
+  float lastHalf = 0.0;
+  bool haveLast = false;
   bool clear = true; // the last step absorbed nothing: the block ahead may be empty
   while (ray.T1 - t > roundOff && T >= stopT)
   {
@@ -444,6 +479,7 @@ avrRayResult avrIntegrateBudget(avrRay ray)
       t = min(skipTo, ray.T1);
       haveA = false;
       haveB = false;
+      haveLast = false;
       if (!(ray.T1 - t > roundOff))
       {
         stop = true;
@@ -483,6 +519,17 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     m = avrTransferAt(avrSampleScalar(avrIndexAt(ray, t + 0.5 * hs)));
     ++result.Evaluations;
     avrStep step = avrEvaluateStep(a, m, b, hs);
+    // A kink of s (a cell face) near a sample is a bend that the two segments on either side
+    // of it see and the step's two halves may not: the window from the last step's middle to
+    // this one's, across a, is estimated too, and the larger of the two estimates charged.
+    if (haveLast)
+    {
+      avrEstimate window = avrEstimateOf(lastSecond, step.First, lastMiddle, a, m, lastHalf, 0.5 * hs);
+      if (avrMagnitude(window) > avrMagnitude(step.Error))
+      {
+        step.Error = window;
+      }
+    }
     float hidden = avrHiddenLight(ray, t, hs, a, m, b);
     float endT = T * (1.0 - step.Value.Absorbed);
     float allowed = avrEarned(budget, ray, t + hs, endT);
@@ -514,6 +561,10 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     color += T * step.Value.Emitted;
     T = endT;
     t += hs;
+    lastMiddle = m;
+    lastSecond = step.Second;
+    lastHalf = 0.5 * hs;
+    haveLast = true;
     a = b;
     haveB = false;
     clear = a.Tau == 0.0 && m.Tau == 0.0 && step.Value.Depth == 0.0;

@@ -52,17 +52,13 @@ KNOWN_MISSES = {
     (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
               "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
               "with the stock mapper (0.153 on 30% of the rays)",
-    (7, 691): "a sampled curve on a 14x9x13 int32 grid (CPU eps 0.001: 0.0015 on 1 of 189 "
-              "rays): s kinks within a step where tau changes fast, and the step's two "
-              "segments and its one agree while both are wrong",
-    (12, 965): "a sampled curve on a 5x6x12 int8 grid (CPU eps 0.001: 0.0014 on 1 of 524 "
-               "rays), as (7, 691)",
 }
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
-# past colour knots unseen, and rays entering an alpha = 1 band in one thick step.
-ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (952, 6), (3, 62), (4, 525), (4, 638),
-               (5, 473), (5, 557), (5, 945), (6, 356), (6, 485), (7, 844), (7, 872), (7, 904),
-               (8, 182), (8, 295), (9, 216), (10, 376))
+# past colour knots unseen, rays entering an alpha = 1 band in one thick step, and kinks of s
+# near a step's start where tau changes fast.
+ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (3, 62), (4, 525), (4, 638), (5, 473),
+               (5, 557), (5, 945), (6, 356), (6, 485), (6, 952), (7, 691), (7, 844), (7, 872),
+               (7, 904), (8, 182), (8, 295), (9, 216), (10, 376), (12, 965))
 
 
 def random_field(rng, dims):
