@@ -113,7 +113,8 @@ avrEstimate avrEstimateOf(avrSegment first, avrSegment second, avrPoint p, avrPo
     ? clamp(absorbed * (emission / tau) + avrGradientWeight(depth, absorbed) * (r.Color - p.Color),
         vec3(0.0), vec3(absorbed))
     : vec3(0.0);
-  return avrEstimate(-gap / AVR_SEGMENT_RICHARDSON, (two.Emitted - emitted) / AVR_SEGMENT_RICHARDSON);
+  return avrEstimate(
+    -gap / AVR_SEGMENT_RICHARDSON, (two.Emitted - emitted) / AVR_SEGMENT_RICHARDSON);
 }
 
 // A step: its two segments, them combined, the larger of their optical depths, and its
@@ -524,7 +525,8 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     // this one's, across a, is estimated too, and the larger of the two estimates charged.
     if (haveLast)
     {
-      avrEstimate window = avrEstimateOf(lastSecond, step.First, lastMiddle, a, m, lastHalf, 0.5 * hs);
+      avrEstimate window =
+        avrEstimateOf(lastSecond, step.First, lastMiddle, a, m, lastHalf, 0.5 * hs);
       if (avrMagnitude(window) > avrMagnitude(step.Error))
       {
         step.Error = window;

@@ -93,10 +93,12 @@ METHODS = {"Riemann": vtkAdaptiveVolumeMapper.RIEMANN, "Coupled": vtkAdaptiveVol
            "Decoupled": vtkAdaptiveVolumeMapper.DECOUPLED, "Reference": adaptivevolume.REFERENCE}
 CONTROLS = {"budget": vtkAdaptiveVolumeMapper.BUDGET, "paper": vtkAdaptiveVolumeMapper.PAPER}
 
-# Renders timed after one untimed warm-up: more of them when a render is quick.
-QUICK_RENDER_S = 0.25
-FRAMES_WHEN_QUICK = 5
-FRAMES_WHEN_SLOW = 3
+# Renders are timed after one untimed warm-up until they have taken TIMED_S together (at least
+# MIN_FRAMES, at most MAX_FRAMES of them), and their median kept: with five frames, renders of
+# a few milliseconds moved 2.5 times between two runs of the same code.
+TIMED_S = 0.3
+MIN_FRAMES = 3
+MAX_FRAMES = 300
 
 
 # --- scenes ------------------------------------------------------------------------------------
@@ -266,16 +268,13 @@ TUNINGS["default"] = tuple(MAPPER_DEFAULTS[name] for name in ("InitialStep", "Mi
 
 def timed(render):
     """Median seconds of several calls of render() after one untimed call, and their number."""
-    start = time.perf_counter()
     render()
-    warm = time.perf_counter() - start
-    frames = FRAMES_WHEN_QUICK if warm < QUICK_RENDER_S else FRAMES_WHEN_SLOW
     seconds = []
-    for _ in range(frames):
+    while len(seconds) < MIN_FRAMES or (sum(seconds) < TIMED_S and len(seconds) < MAX_FRAMES):
         start = time.perf_counter()
         render()
         seconds.append(time.perf_counter() - start)
-    return statistics.median(seconds), frames
+    return statistics.median(seconds), len(seconds)
 
 
 @dataclass
