@@ -299,6 +299,11 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
     // them is unknown, and what the other sample's tau lights there too.
     return std::max(u.Tau, v.Tau);
   }
+  if (!scene.Index->HasSharpKnots() && !scene.Index->HasOnsetKnots() &&
+    !scene.Index->HasColorKnots())
+  {
+    return 0.0; // no knot for s to stray past (the GLSL compiles the rest out: AVR_KNOTS)
+  }
   const TransferFunction::Point& low = u.Scalar < v.Scalar ? u : v;
   const TransferFunction::Point& high = u.Scalar < v.Scalar ? v : u;
   const BlockRange& block = blocks.Range;
@@ -353,7 +358,8 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
     }
   }
   // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
-  // range only where no sharp knot did.
+  // range only where no sharp knot did (the GLSL compiles this out where no onset knot lies
+  // in the data's range: AVR_ONSET_KNOTS).
   if (onsetKnotIn(scene, below, above, belowPiece, abovePiece))
   {
     if (below < from)

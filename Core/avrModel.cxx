@@ -851,10 +851,11 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
     const bool jump = std::abs(p.Tau - last.EndTau) > roundOff * (1.0 + p.Tau);
     const bool sharp = jump || p.TauSlope > sharpSlope || last.TauSlope > sharpSlope ||
       sharpColor(p) || sharpColor(last);
-    const bool onset = !sharp && (last.MaxTau == 0.0) != (p.MaxTau == 0.0);
-    // s cannot stray past a knot at or beyond the ends of the field's range.
-    const bool color = !sharp && lowest < p.X && p.X < highest &&
-      (last.MaxTau > 0.0 || p.MaxTau > 0.0) &&
+    // s cannot stray past a knot at or beyond the ends of the field's range (an opacity
+    // that sets in at the data's least value, as a linear ramp over the range does, has none).
+    const bool within = lowest < p.X && p.X < highest;
+    const bool onset = !sharp && within && (last.MaxTau == 0.0) != (p.MaxTau == 0.0);
+    const bool color = !sharp && within && (last.MaxTau > 0.0 || p.MaxTau > 0.0) &&
       glm::any(glm::greaterThan(glm::abs(p.ColorSlope - last.ColorSlope),
         roundOff * (glm::abs(p.ColorSlope) + glm::abs(last.ColorSlope))));
     this->SharpThrough.push_back(this->SharpThrough.back() + (sharp ? 1 : 0));

@@ -313,10 +313,10 @@ struct Sample
 /// the opacity leaves empty, and the knots a sample may miss. Sharp knots end the pieces on
 /// which tau changes by more than AVR_SHARP_DEPTH_CHANGE per voxel of travel at the field's
 /// steepest slope, or are jumps of tau: features that s can cross or reach between samples
-/// however close. Onset knots, where the opacity sets in from zero, start what samples that
-/// all see nothing may miss, such as a thin shell of faint material. Colour knots, where the
-/// colour's slope changes on pieces that emit, within the field's scalar range, start colours
-/// that samples on one side of them do not show (sharp knots are not colour knots).
+/// however close. Onset knots, where the opacity sets in from zero within the field's scalar
+/// range, start what samples that all see nothing may miss, such as a thin shell of faint
+/// material. Colour knots, where the colour's slope changes on pieces that emit, within that
+/// range, start colours that samples on one side of them do not show (sharp knots are neither).
 class SceneIndex
 {
 public:

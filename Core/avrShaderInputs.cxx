@@ -31,6 +31,7 @@ std::string ShaderDefines(const ShaderSwitches& s)
           << "#define AVR_OUTPUT_EVALUATIONS " << (s.EvaluationOutput ? 1 : 0) << "\n"
           << "#define AVR_WHOLE_BOUNDS " << (s.WholeBounds ? 1 : 0) << "\n"
           << "#define AVR_SHARP_KNOTS " << (s.SharpKnots ? 1 : 0) << "\n"
+          << "#define AVR_ONSET_KNOTS " << (s.OnsetKnots ? 1 : 0) << "\n"
           << "#define AVR_COLOR_KNOTS " << (s.ColorKnots ? 1 : 0) << "\n";
   if (s.IntegrationMethod != Method::Riemann)
   {
@@ -167,6 +168,7 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
     }
   }
   t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
+  t.OnsetKnots = scene.Index->OnsetKnotsThrough(t.PieceCount - 1);
   t.ColorKnots = scene.Index->ColorKnotsThrough(t.PieceCount - 1);
   const double texelUnit = ShaderTexelUnit(field.GetScalarType());
   t.TexelMap[0] = static_cast<float>(texelUnit / span);

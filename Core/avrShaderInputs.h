@@ -93,6 +93,7 @@ struct ShaderSwitches
   bool WholeBounds = false; // the field is a brick of a larger dataset (Volume::SetWholeBounds)
   int PieceSearchSteps = 1; // ShaderTables::PieceSearchSteps
   bool SharpKnots = false;  // ShaderTables::SharpKnots > 0: the guard reads the blocks
+  bool OnsetKnots = false;  // ShaderTables::OnsetKnots > 0: the guard looks past onset knots
   bool ColorKnots = false;  // ShaderTables::ColorKnots > 0: the guard looks past colour knots
 };
 
@@ -118,6 +119,7 @@ struct ShaderTables
   int PieceCount = 0; // more than ShaderMaxPieces: the shader cannot take them
   int PieceSearchSteps = 1;
   int SharpKnots = 0;
+  int OnsetKnots = 0;
   int ColorKnots = 0;
   float TexelMap[2] = { 0.0f, 0.0f };
   double UnitDistance = 1.0;

@@ -212,6 +212,7 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   switches.WholeBounds = in.Model.GetField().HasWholeBounds();
   switches.PieceSearchSteps = in.Tables.PieceSearchSteps;
   switches.SharpKnots = in.Tables.SharpKnots > 0;
+  switches.OnsetKnots = in.Tables.OnsetKnots > 0;
   switches.ColorKnots = in.Tables.ColorKnots > 0;
   const std::string defines = avr::ShaderDefines(switches);
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();

@@ -284,7 +284,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         declarations = _core.shader_declarations(
             s["IntegrationMethod"], s["ErrorControl"], s["RiemannPlacement"], nearest,
             self._exact, self._evaluations, self._scene.piece_search_steps,
-            self._scene.sharp_knots, self._scene.color_knots, self._sources)
+            self._scene.sharp_knots, self._scene.onset_knots, self._scene.color_knots,
+            self._sources)
         custom = _core.shader_custom_declarations(
             volume.GetShaderProperty().GetFragmentCustomUniforms().GetDeclarations())
         installed = (id(volume), declarations, custom)

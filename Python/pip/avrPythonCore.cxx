@@ -472,6 +472,8 @@ PYBIND11_MODULE(_core, m)
     .def_property_readonly(
       "sharp_knots", [](const ShaderScene& s) { return s.Tables.SharpKnots > 0; })
     .def_property_readonly(
+      "onset_knots", [](const ShaderScene& s) { return s.Tables.OnsetKnots > 0; })
+    .def_property_readonly(
       "color_knots", [](const ShaderScene& s) { return s.Tables.ColorKnots > 0; })
     .def_property_readonly("voxel_size", [](const ShaderScene& s) { return s.Tables.VoxelSize; })
     .def(
@@ -567,10 +569,12 @@ PYBIND11_MODULE(_core, m)
   m.def(
     "shader_declarations",
     [](int method, int control, int placement, bool nearest, bool exact, bool evaluations,
-      int pieceSearchSteps, bool sharpKnots, bool colorKnots, const py::dict& sources) {
+      int pieceSearchSteps, bool sharpKnots, bool onsetKnots, bool colorKnots,
+      const py::dict& sources) {
       avr::ShaderSwitches s;
       s.PieceSearchSteps = pieceSearchSteps;
       s.SharpKnots = sharpKnots;
+      s.OnsetKnots = onsetKnots;
       s.ColorKnots = colorKnots;
       s.IntegrationMethod = static_cast<avr::Method>(method);
       s.Control = static_cast<avr::ErrorControl>(control);

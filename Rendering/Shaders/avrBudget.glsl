@@ -230,6 +230,9 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
     // them is unknown, and what the other sample's tau lights there too.
     return max(u.Tau, v.Tau);
   }
+#if !AVR_KNOTS
+  return 0.0; // no knot for s to stray past
+#else
   avrPoint low = u.Scalar < v.Scalar ? u : v;
   avrPoint high = u.Scalar < v.Scalar ? v : u;
   float reach = blocks.MaxSlope * d;
@@ -281,6 +284,7 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
   }
   // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
   // range only where no sharp knot did.
+#if AVR_ONSET_KNOTS
   if (avrOnsetKnotIn(below, above, belowPiece, abovePiece))
   {
     if (below < from)
@@ -294,6 +298,7 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
       toPiece = abovePiece;
     }
   }
+#endif
 #if AVR_COLOR_KNOTS
   float colorBelow = max(lo, low.Scalar - AVR_COLOR_REACH * variation);
   float colorAbove = min(hi, high.Scalar + AVR_COLOR_REACH * variation);
@@ -308,6 +313,7 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
 #endif
   hidden = avrBeyond(hidden, from, low.Scalar, fromPiece, low.Piece, seen);
   return avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
+#endif
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
@@ -331,18 +337,21 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
   vec3 g1 = avrIndexAt(ray, t + h);
   blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
 #endif
-  // The colour's reach lies within the onset's. Without colour knots in the data's range the
-  // colour's code is compiled out, like the block reads.
+  // The colour's reach lies within the onset's. Without onset (colour) knots in the data's
+  // range their code is compiled out, like the block reads.
   float below = low.Scalar - variation;
   float above = high.Scalar + variation;
   int belowPiece = avrPieceOf(below);
   int abovePiece = avrPieceOf(above);
+  bool onsetKnot = false;
   bool colorKnot = false;
+#if AVR_ONSET_KNOTS
+  onsetKnot = avrOnsetKnotIn(below, above, belowPiece, abovePiece);
+#endif
 #if AVR_COLOR_KNOTS
   colorKnot = avrColorKnotIn(below, above, belowPiece, abovePiece);
 #endif
-  if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) &&
-    !avrOnsetKnotIn(below, above, belowPiece, abovePiece) && !colorKnot)
+  if (!undefined && blocks.Kind < float(AVR_BLOCK_SHARP) && !onsetKnot && !colorKnot)
   {
     return 0.0;
   }

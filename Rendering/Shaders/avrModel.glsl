@@ -6,8 +6,9 @@
 // the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function
 // pieces: their texture holds 2^steps rows), AVR_NO_SLOPE_BOUND (a block slope that bounds
 // nothing: nearest reconstruction jumps), AVR_SHARP_KNOTS (whether the transfer functions
-// have sharp knots, for which alone the guard reads the blocks) and AVR_COLOR_KNOTS (whether
-// they have colour knots within the data's range, past which alone it looks for colour).
+// have sharp knots, for which alone the guard reads the blocks), AVR_ONSET_KNOTS and
+// AVR_COLOR_KNOTS (whether they have onset or colour knots within the data's range, past
+// which alone it looks); without any of the three the guard has nothing to look for.
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
 // 0 and 1 are the ends of the data range); lengths are dataset lengths, as the CPU path's world
@@ -23,6 +24,9 @@
 // lanes takes. The integrators therefore find each piece once and reuse it, and write out
 // each kind of work once per iteration; a loop runs again only while one of its lanes needs
 // it.
+
+// Whether the guard has a knot to look past (avr::SceneIndex).
+#define AVR_KNOTS (AVR_SHARP_KNOTS || AVR_ONSET_KNOTS || AVR_COLOR_KNOTS)
 
 // Float round-off of sums of halved steps, relative to the ray length (the C++ core's
 // StepRoundOff, for single precision: some 16 units in the last place of t).

@@ -7,13 +7,16 @@
 // - coupled and decoupled under the budget control keep at least 99.9% of covered pixels
 //   within epsilon + avrtest::FloatFloor of the reference in every channel, at epsilon = 0.01,
 //   0.005 and 0.001, with no truncated ray, at the CPU path's cost on average (the share of
-//   pixels whose rays took the very same steps is printed);
+//   pixels whose rays took the very same steps is printed, beside the share of the CPU path's
+//   own that a camera moved by ParityShift leaves the same);
 // - the paper control gives the CPU path's image of that control, ray for ray;
 // - the same midpoint sum agrees to float on every scalar type VTK uploads in its own way
 //   (8- and 16-bit integers as normalised texels, the others as float), on the spike.
 #include "avrMapperTestScene.h"
 
+#include "vtkCamera.h"
 #include "vtkImageShiftScale.h"
+#include "vtkMath.h"
 #include "vtkType.h"
 
 namespace
@@ -29,14 +32,40 @@ constexpr double MidpointFloorBound = 1e-4;
 // every ray).
 constexpr double PaperFloorBound = 2e-4;
 constexpr double PaperSameSteps = 0.99;
+// How far the CPU path's camera is moved to show how many of its own steps float-sized
+// changes of a ray decide otherwise: about what float resolves of a position 100 voxels from
+// the origin (100 x 2^-24 = 6e-6 voxels), which the GL path's rays differ from the CPU's by.
+// Measured on these scenes: the CPU against itself moved so takes the same steps on 74-100%
+// of the pixels, the GL path against the CPU on 53-99%.
+constexpr double ParityShift = 1e-5;
 
-vtkSmartPointer<vtkImageData> Cpu(avrtest::Scene& scene, vtkAdaptiveVolumeMapper* settings)
+// The CPU path with the mapper's settings; with the camera moved sideways by \p shift voxels
+// (of the smallest spacing) where it is not 0.
+vtkSmartPointer<vtkImageData> Cpu(
+  avrtest::Scene& scene, vtkAdaptiveVolumeMapper* settings, double shift = 0.0)
 {
   vtkSmartPointer<vtkAdaptiveVolumeIntegrator> cpu = scene.Integrator();
   cpu->SetIntegrationMethod(settings->GetIntegrationMethod());
   cpu->SetErrorControl(settings->GetErrorControl());
   cpu->SetTolerance(settings->GetTolerance());
   cpu->SetRiemannStep(settings->GetRiemannStep());
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(scene.Renderer->GetActiveCamera());
+  double side[3], position[3], focus[3];
+  vtkMath::Cross(camera->GetDirectionOfProjection(), camera->GetViewUp(), side);
+  vtkMath::Normalize(side);
+  const double* spacing = vtkImageData::SafeDownCast(scene.Mapper->GetInput())->GetSpacing();
+  const double length = shift * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focus);
+  for (int k = 0; k < 3; ++k)
+  {
+    position[k] += length * side[k];
+    focus[k] += length * side[k];
+  }
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focus);
+  cpu->SetCamera(camera);
   return avrtest::Scene::Run(cpu);
 }
 
@@ -75,9 +104,10 @@ int Check(const char* name, vtkImageData* data, const char* preset, int size, bo
       const double ratio = gpuCost->GetMeanEvaluations() / cpuCost->GetMeanEvaluations();
       char label[160];
       std::snprintf(label, sizeof(label),
-        "%s eps %-5g (%4.0f evals/ray, CPU %4.0f, same on %3.0f%%)",
+        "%s eps %-5g (%4.0f evals/ray, CPU %4.0f, same on %3.0f%%, CPU moved %3.0f%%)",
         scene.Mapper->GetIntegrationMethodAsString(), eps, gpuCost->GetMeanEvaluations(),
-        cpuCost->GetMeanEvaluations(), 100.0 * avrtest::SameEvaluations(gpu, cpu, reference));
+        cpuCost->GetMeanEvaluations(), 100.0 * avrtest::SameEvaluations(gpu, cpu, reference),
+        100.0 * avrtest::SameEvaluations(Cpu(scene, scene.Mapper, ParityShift), cpu, reference));
       const double within = avrtest::Agreement(label, scene.Colour(), reference, eps);
       if (within < RequiredFraction || truncated > 0 || ratio > CostRatioBound ||
         1.0 / ratio > CostRatioBound)
