@@ -202,6 +202,15 @@ void ClosedForms()
     Check(eR <= 1e-3, "linear ramp: Riemann h=0.5", eR, 1e-3);
     const double e = MaxChannelError(Integrate(v, t, o, d, With(Method::Reference)).Rgba, exact);
     Check(e <= 1e-7, "linear ramp: reference", e, 1e-7);
+    // The opacity sets in at the field's least value, below which s cannot stray: no onset
+    // knot for the guard to look past (the GLSL compiles that search out); set in at 0.5, one.
+    const TransferFunction later = MakeTransfer({ { 0.0, 0.0 }, { 0.5, 0.0 }, { 1.0, a } }, orange);
+    SceneIndex atLeast, within;
+    atLeast.Build(v, t);
+    within.Build(v, later);
+    const int knots = within.OnsetKnotsThrough(static_cast<int>(later.GetPieces().size()) - 1);
+    Check(!atLeast.HasOnsetKnots() && knots == 1,
+      "linear ramp: onset knots only within the field's range (set in at 0.5)", knots, 1);
   }
 
   // Two slabs (nearest reconstruction): s = 0.2 for x < 31.5, 0.8 beyond;
