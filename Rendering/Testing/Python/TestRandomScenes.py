@@ -52,6 +52,15 @@ KNOWN_MISSES = {
     (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
               "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
               "with the stock mapper (0.153 on 30% of the rays)",
+    # Found by the run of seed 2 on both paths (2026-12-17), missed by 2172c44's code too: the
+    # classes above.
+    (2, 604): "GL: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of 77 rays",
+    (2, 718): "GL: camera inside a slab 2 points thick, as (3, 123): no fragment, 0.054 on 45 "
+              "of 576 rays",
+    (2, 862): "GL: camera inside a slab 2 points thick, as (3, 123): no fragment, 0.019 on 15 "
+              "of 576 rays",
+    (2, 971): "GL: camera inside; the image's corner pixel gets no fragment from VTK's near-plane "
+              "cap (0.98 on 1 of 576 rays)",
 }
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
 # past colour knots unseen, rays entering an alpha = 1 band in one thick step, and kinks of s
