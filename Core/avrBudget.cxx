@@ -87,8 +87,8 @@ Segment combined(const Segment& first, const Segment& second, double d1, double 
   return g;
 }
 
-// The signed error of two neighbouring segments, p to q and q to r (lengths d1 and d2), from
-// the one segment p to r against them (per unit transmittance at p).
+// The signed error of two neighbouring segments, p to q and q to r (lengths d1 and d2, \p two
+// their combined()), from the one segment p to r against them (per unit transmittance at p).
 struct Estimate
 {
   double Depth;
@@ -102,10 +102,9 @@ struct Estimate
 };
 
 Estimate estimate(const TransferFunction& transfer, const Segment& first, const Segment& second,
-  const TransferFunction::Point& p, const TransferFunction::Point& q,
+  const Segment& two, const TransferFunction::Point& p, const TransferFunction::Point& q,
   const TransferFunction::Point& r, double d1, double d2)
 {
-  const Segment two = combined(first, second, d1, d2);
   // Where s runs one way the one segment's means are the two's weighted by their runs, and
   // the difference of depths is a product of differences: computed so, it keeps its digits in
   // float as in double (the GLSL's decisions then follow the C++'s). Its absorption follows
@@ -156,7 +155,7 @@ Step evaluateStep(const TransferFunction& transfer, const TransferFunction::Poin
   step.Second = segment(transfer, m, b, 0.5 * h);
   step.Value = combined(step.First, step.Second, 0.5 * h, 0.5 * h);
   step.Thickest = std::max(step.First.Depth, step.Second.Depth);
-  step.Error = estimate(transfer, step.First, step.Second, a, m, b, 0.5 * h, 0.5 * h);
+  step.Error = estimate(transfer, step.First, step.Second, step.Value, a, m, b, 0.5 * h, 0.5 * h);
   return step;
 }
 
@@ -631,8 +630,8 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
     // scenes took 1.6% fewer evaluations in all.
     if (haveLast)
     {
-      const Estimate window =
-        estimate(transfer, lastSecond, step.First, lastMiddle, a, m, lastHalf, 0.5 * hs);
+      const Estimate window = estimate(transfer, lastSecond, step.First,
+        combined(lastSecond, step.First, lastHalf, 0.5 * hs), lastMiddle, a, m, lastHalf, 0.5 * hs);
       if (window.Magnitude() > step.Error.Magnitude())
       {
         step.Error = window;

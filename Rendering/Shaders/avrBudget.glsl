@@ -66,8 +66,8 @@ avrSegment avrCombined(avrSegment first, avrSegment second, float d1, float d2)
   return g;
 }
 
-// The signed error of two neighbouring segments, p to q and q to r (lengths d1 and d2), from
-// the one segment p to r against them (per unit transmittance at p).
+// The signed error of two neighbouring segments, p to q and q to r (lengths d1 and d2, two
+// their avrCombined), from the one segment p to r against them (per unit transmittance at p).
 struct avrEstimate
 {
   float Depth;
@@ -80,10 +80,9 @@ float avrMagnitude(avrEstimate e)
   return abs(e.Depth) + max(c.x, max(c.y, c.z));
 }
 
-avrEstimate avrEstimateOf(avrSegment first, avrSegment second, avrPoint p, avrPoint q,
-  avrPoint r, float d1, float d2)
+avrEstimate avrEstimateOf(avrSegment first, avrSegment second, avrSegment two, avrPoint p,
+  avrPoint q, avrPoint r, float d1, float d2)
 {
-  avrSegment two = avrCombined(first, second, d1, d2);
   // Where s runs one way the one segment's means are the two's weighted by their runs, and
   // the difference of depths is a product of differences: computed so, it keeps its digits in
   // float as in double (the GLSL's decisions then follow the C++'s). Its absorption follows
@@ -135,7 +134,7 @@ avrStep avrEvaluateStep(avrPoint a, avrPoint m, avrPoint b, float h)
   step.Second = avrSegmentOf(m, b, 0.5 * h);
   step.Value = avrCombined(step.First, step.Second, 0.5 * h, 0.5 * h);
   step.Thickest = max(step.First.Depth, step.Second.Depth);
-  step.Error = avrEstimateOf(step.First, step.Second, a, m, b, 0.5 * h, 0.5 * h);
+  step.Error = avrEstimateOf(step.First, step.Second, step.Value, a, m, b, 0.5 * h, 0.5 * h);
   return step;
 }
 
@@ -535,7 +534,8 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     if (haveLast)
     {
       avrEstimate window =
-        avrEstimateOf(lastSecond, step.First, lastMiddle, a, m, lastHalf, 0.5 * hs);
+        avrEstimateOf(lastSecond, step.First, avrCombined(lastSecond, step.First, lastHalf,
+          0.5 * hs), lastMiddle, a, m, lastHalf, 0.5 * hs);
       if (avrMagnitude(window) > avrMagnitude(step.Error))
       {
         step.Error = window;
