@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -107,7 +108,15 @@ double ShaderTexelUnit(ScalarType type)
 }
 
 //------------------------------------------------------------------------------
-ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double unitDistance)
+bool ShaderTexelsShifted(ScalarType type, const double range[2])
+{
+  return (type == ScalarType::Int8 || type == ScalarType::Int16) &&
+    range[0] < -ShaderTexelUnit(type);
+}
+
+//------------------------------------------------------------------------------
+ShaderTables MakeShaderTables(
+  const Scene& scene, const double range[2], double unitDistance, bool shifted)
 {
   const Volume& field = *scene.Field;
   const TransferFunction& transfer = *scene.Transfer;
@@ -170,9 +179,14 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
   t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
   t.OnsetKnots = scene.Index->OnsetKnotsThrough(t.PieceCount - 1);
   t.ColorKnots = scene.Index->ColorKnotsThrough(t.PieceCount - 1);
-  const double texelUnit = ShaderTexelUnit(field.GetScalarType());
+  // A texel k / unit holds the scalar k, or k - shift where the scalars were shifted into the
+  // unsigned type of their width (whose unit is the signed one's twice plus one).
+  const double signedUnit = ShaderTexelUnit(field.GetScalarType());
+  const double shift = shifted ? signedUnit + 1.0 : 0.0;
+  const double texelUnit = shifted ? 2.0 * signedUnit + 1.0 : signedUnit;
+  t.TexelsShifted = shifted;
   t.TexelMap[0] = static_cast<float>(texelUnit / span);
-  t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>(-range[0] / span) : 0.0f;
+  t.TexelMap[1] = texelUnit != 0.0 ? static_cast<float>((-shift - range[0]) / span) : 0.0f;
   t.UnitDistance = unitDistance;
   t.VoxelSize = field.GetVoxelSize();
   t.Origin = field.GetOrigin();
@@ -184,7 +198,7 @@ ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double 
 }
 
 //------------------------------------------------------------------------------
-std::string ShaderPrecisionWarning(const Volume& field, const double range[2])
+std::string ShaderPrecisionWarning(const Volume& field, const double range[2], bool shifted)
 {
   std::ostringstream text;
   const glm::dvec3 far = glm::max(glm::abs(field.GetBoundsMin()), glm::abs(field.GetBoundsMax()));
@@ -198,7 +212,7 @@ std::string ShaderPrecisionWarning(const Volume& field, const double range[2])
   }
   const ScalarType type = field.GetScalarType();
   const double unit = ShaderTexelUnit(type);
-  if ((type == ScalarType::Int8 || type == ScalarType::Int16) && range[0] < -unit)
+  if (!shifted && ShaderTexelsShifted(type, range))
   {
     text << (text.tellp() > 0 ? " " : "") << "The scalars reach " << range[0]
          << ", which GL's signed texels hold as " << -unit
@@ -223,7 +237,7 @@ std::string ShaderToleranceWarning(double tolerance)
 
 //------------------------------------------------------------------------------
 ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, double near,
-  double far, const glm::dmat4& dataToWorld)
+  double far, const glm::dmat4& projection, const glm::dmat4& dataToWorld)
 {
   const glm::dmat4 toData = glm::inverse(dataToWorld);
   auto point = [&toData](const glm::dvec3& p) {
@@ -235,9 +249,128 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
   view.NearPoint = point(position + near * direction);
   // A plane's normal maps by the transpose of the linear part of the inverse map.
   view.Normal = glm::normalize(glm::transpose(glm::dmat3(dataToWorld)) * direction);
-  view.Depth = glm::dot(view.Normal, point(position + far * direction) - view.NearPoint);
+  view.CapOffset = std::max(ShaderNearOffsetShare * (far - near), ShaderNearOffsetMinimum);
+  const glm::dmat4 fromDevice = toData * glm::inverse(projection);
+  const double cap = glm::dot(view.Normal, view.NearPoint) + view.CapOffset;
+  for (int c = 0; c < 4; ++c)
+  {
+    auto at = [&](double z) {
+      const glm::dvec4 q = fromDevice * glm::dvec4(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, z, 1.0);
+      return glm::dvec3(q) / q.w;
+    };
+    const glm::dvec3 a = at(-1.0), b = at(1.0);
+    view.CapCorners[c] =
+      a + (b - a) * ((cap - glm::dot(view.Normal, a)) / glm::dot(view.Normal, b - a));
+  }
   return view;
 }
+
+//------------------------------------------------------------------------------
+ShaderProxy MakeShaderProxy(const ShaderTables& t, const ShaderView& view)
+{
+  // The box in data coordinates, as avrMakeRay bounds it (an axis of one point: a slab).
+  glm::dvec3 low, high;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double a = t.Dimensions[k] < 2 ? -0.5 : 0.0;
+    const double b = std::max(t.Dimensions[k] - 1.0, 0.5);
+    low[k] = t.Origin[k] + std::min(a * t.Spacing[k], b * t.Spacing[k]);
+    high[k] = t.Origin[k] + std::max(a * t.Spacing[k], b * t.Spacing[k]);
+  }
+  glm::dvec3 corners[8];
+  double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest, largest = 0.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    corners[c] = glm::dvec3(c & 1 ? high.x : low.x, c & 2 ? high.y : low.y, c & 4 ? high.z : low.z);
+    const double beyond = glm::dot(view.Normal, corners[c] - view.NearPoint);
+    nearest = std::min(nearest, beyond);
+    farthest = std::max(farthest, beyond);
+    for (int k = 0; k < 3; ++k)
+    {
+      largest = std::max(largest, std::abs(corners[c][k]));
+    }
+  }
+  ShaderProxy proxy;
+  proxy.Center = 0.5 * (low + high);
+  // VTK's test (vtkOpenGLGPUVolumeRayCastMapper::IsCameraInside): the near plane cuts the box.
+  proxy.Capped = nearest <= 0.0 && farthest >= 0.0;
+  // Faces move out, by no more than the share of the box's distance to the near plane, or of
+  // the cap's offset where the cap draws every ray (and the faces none).
+  const glm::dvec3 push = ShaderProxyPush * (high - low);
+  const double along = glm::dot(glm::abs(view.Normal), push);
+  const double room = ShaderProxyPush * (proxy.Capped ? view.CapOffset : std::abs(nearest));
+  proxy.Push = along > room ? push * (room / along) : push;
+  if (!proxy.Capped)
+  {
+    return proxy;
+  }
+  // The cap: where the box's edges cross its plane.
+  const double capOffset = glm::dot(view.Normal, view.NearPoint) + view.CapOffset;
+  std::vector<glm::dvec3> cap;
+  for (int c = 0; c < 8; ++c)
+  {
+    const double at = glm::dot(view.Normal, corners[c]);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const int d = c | (1 << axis);
+      const double to = glm::dot(view.Normal, corners[d]);
+      if (d != c && (at < capOffset) != (to < capOffset)) // each edge once, from its low end
+      {
+        cap.push_back(corners[c] + (corners[d] - corners[c]) * ((capOffset - at) / (to - at)));
+      }
+    }
+  }
+  proxy.CapNormal = view.Normal;
+  proxy.CapOffset = capOffset;
+  proxy.CapTolerance = std::max(ShaderCapToleranceShare * view.CapOffset,
+    ShaderCapToleranceUlps * std::numeric_limits<float>::epsilon() * largest);
+  if (cap.empty())
+  {
+    return proxy; // VTK's clipped box is empty: nothing is drawn
+  }
+  // The cap grows about a point of it until it covers the view frustum's section (every ray
+  // of the image): it holds the disc about that point out to the nearest face plane (each of
+  // its edges lies on a face). Of its centroid, the frustum's centre and the point between,
+  // the one that needs it to grow least (the vertices stay near, where float is fine).
+  glm::dvec3 centroid(0.0), middle(0.0);
+  for (const glm::dvec3& p : cap)
+  {
+    centroid += p / static_cast<double>(cap.size());
+  }
+  for (const glm::dvec3& q : view.CapCorners)
+  {
+    middle += 0.25 * q;
+  }
+  proxy.CapScale = std::numeric_limits<double>::infinity();
+  for (const glm::dvec3& centre : { centroid, middle, 0.5 * (centroid + middle) })
+  {
+    double inner = std::numeric_limits<double>::infinity(), reach = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      inner = std::min(inner, std::min(centre[k] - low[k], high[k] - centre[k]));
+    }
+    for (const glm::dvec3& q : view.CapCorners)
+    {
+      reach = std::max(reach, glm::length(q - centre));
+    }
+    const double scale = std::max(1.0, ShaderCapMargin * reach / inner);
+    if (inner > 0.0 && scale < proxy.CapScale)
+    {
+      proxy.CapScale = scale;
+      proxy.CapCenter = centre;
+    }
+  }
+  if (!(proxy.CapScale < std::numeric_limits<double>::infinity()))
+  {
+    proxy.CapScale = 1.0; // the cap has no area
+    proxy.CapCenter = centroid;
+  }
+  return proxy;
+}
+
+//------------------------------------------------------------------------------
+const char* const ShaderProxyImplementation =
+  "vec3 avr_vertexPos = avrProxyVertex(in_vertexPos);\n#define in_vertexPos avr_vertexPos\n";
 
 //------------------------------------------------------------------------------
 std::vector<ShaderUniform> ShaderUniforms(
@@ -246,17 +379,27 @@ std::vector<ShaderUniform> ShaderUniforms(
   auto f = [](const char* name, std::vector<float> values) {
     return ShaderUniform{ name, false, std::move(values) };
   };
+  auto v3 = [](const glm::dvec3& v) {
+    return std::vector<float>{ float(v.x), float(v.y), float(v.z) };
+  };
   // The near plane in index coordinates g (world = Origin + Spacing g): dot(normal, g) equals
-  // its first offset there, its second where VTK's offset plane may lie at most.
+  // its first offset there, its second on VTK's cap.
   const glm::dvec3 normal = view.Normal * t.Spacing;
   const double nearOffset = glm::dot(view.Normal, view.NearPoint - t.Origin);
-  const double vtkOffset =
-    ShaderNearSlack * std::max(ShaderNearOffsetShare * view.Depth, ShaderNearOffsetMinimum);
+  const ShaderProxy proxy = MakeShaderProxy(t, view);
   return {
-    f("avr_nearNormal", { float(normal.x), float(normal.y), float(normal.z) }),
-    f("avr_nearOffsets", { float(nearOffset), float(nearOffset + vtkOffset) }),
-    f("avr_wholeMin", { float(t.WholeMin.x), float(t.WholeMin.y), float(t.WholeMin.z) }),
-    f("avr_wholeMax", { float(t.WholeMax.x), float(t.WholeMax.y), float(t.WholeMax.z) }),
+    f("avr_nearNormal", v3(normal)),
+    f("avr_nearOffsets",
+      { float(nearOffset), float(nearOffset + view.CapOffset), float(proxy.CapTolerance) }),
+    ShaderUniform{ "avr_nearCapped", true, { proxy.Capped ? 1.0f : 0.0f } },
+    f("avr_proxyCenter", v3(proxy.Center)),
+    f("avr_proxyPush", v3(proxy.Push)),
+    f("avr_capNormal", v3(proxy.CapNormal)),
+    f("avr_capPlane", { float(proxy.CapOffset), float(proxy.CapTolerance) }),
+    f("avr_capCenter", v3(proxy.CapCenter)),
+    f("avr_capScale", { float(proxy.CapScale) }),
+    f("avr_wholeMin", v3(t.WholeMin)),
+    f("avr_wholeMax", v3(t.WholeMax)),
     f("avr_tolerance", { static_cast<float>(std::max(s.Tolerance, ShaderMinTolerance)) }),
     f("avr_initialStep", { static_cast<float>(s.InitialStep) }),
     f("avr_minStep", { static_cast<float>(s.MinStep) }),
@@ -264,10 +407,10 @@ std::vector<ShaderUniform> ShaderUniforms(
     f("avr_riemannStep", { static_cast<float>(s.RiemannStep) }),
     ShaderUniform{ "avr_maxStepsPerRay", true,
       { static_cast<float>(std::min(s.MaxStepsPerRay, ShaderMaxStepsPerRay)) } },
-    f("avr_dimensions", { float(t.Dimensions.x), float(t.Dimensions.y), float(t.Dimensions.z) }),
+    f("avr_dimensions", v3(glm::dvec3(t.Dimensions))),
     f("avr_texelMap", { t.TexelMap[0], t.TexelMap[1] }),
     f("avr_unitDistance", { static_cast<float>(t.UnitDistance) }),
-    f("avr_blockCount", { float(t.BlockCount.x), float(t.BlockCount.y), float(t.BlockCount.z) }),
+    f("avr_blockCount", v3(glm::dvec3(t.BlockCount))),
     ShaderUniform{ "avr_blocks", true, { static_cast<float>(blockUnit) } },
     ShaderUniform{ "avr_transfer", true, { static_cast<float>(transferUnit) } },
   };

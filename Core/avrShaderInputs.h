@@ -39,11 +39,15 @@ constexpr int ShaderMaxStepsPerRay = 1 << 24;
 /// of a voxel (2^24 / 64).
 constexpr double ShaderMaxVoxelsFromOrigin = 262144.0;
 
+/// Whether scalars of \p type over \p range reach what normalised signed texels cannot hold:
+/// the type's most negative value (-128, -32768) reads as the next one (GL clamps k / 127 to
+/// -1). The compiled mapper then uploads them shifted to the unsigned type of their width
+/// (k + 128, k + 32768), which holds every value; the Python one cannot choose what VTK uploads.
+bool ShaderTexelsShifted(ScalarType type, const double range[2]);
+
 /// Empty where float positions resolve \p field and GL's texels hold its values (\p range,
-/// its scalars' range), else a warning that the image may be wrong: normalised signed texels
-/// hold the type's most negative value (-128, -32768) as the next one (GL clamps k / 127 to
-/// -1), and the shader cannot tell them apart.
-std::string ShaderPrecisionWarning(const Volume& field, const double range[2]);
+/// its scalars' range, uploaded \p shifted or not), else a warning that the image may be wrong.
+std::string ShaderPrecisionWarning(const Volume& field, const double range[2], bool shifted);
 
 /// Empty where the shader integrates at \p tolerance, else what it does instead.
 std::string ShaderToleranceWarning(double tolerance);
@@ -122,6 +126,7 @@ struct ShaderTables
   int OnsetKnots = 0;
   int ColorKnots = 0;
   float TexelMap[2] = { 0.0f, 0.0f };
+  bool TexelsShifted = false; // the texels hold the scalars shifted (ShaderTexelsShifted)
   double UnitDistance = 1.0;
   double VoxelSize = 1.0;
   glm::dvec3 Origin{ 0.0 }; // the field's first point, in data coordinates
@@ -131,30 +136,70 @@ struct ShaderTables
   glm::dvec3 WholeMax{ 0.0 };
 };
 
-/// The camera's near plane in the volume's data coordinates, for where the shader's rays start.
+/// The camera in the volume's data coordinates, for where the shader's rays start.
 struct ShaderView
 {
   glm::dvec3 NearPoint{ 0.0 };
   glm::dvec3 Normal{ 0.0, 0.0, -1.0 }; // unit length, away from the camera
-  double Depth = 1.0;                  // from the near plane to the far plane
+  double CapOffset = 0.0;              // from the near plane to VTK's cap (below)
+  glm::dvec3 CapCorners[4];            // where the view frustum's edges cross the cap's plane
 };
 
-/// The view of a camera at \p position looking at \p focalPoint with the clipping range
-/// [near, far] (world coordinates), in the data coordinates of a volume placed by
-/// \p dataToWorld (vtkProp3D::GetMatrix).
-ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, double near,
-  double far, const glm::dmat4& dataToWorld);
-
 /// VTK starts the rays of a camera inside the volume beyond its near plane: it clips the box
-/// there, offset by 0.1% of the clipping range and at least 1,000 float epsilons (9.1 to
-/// 9.7). The shader starts a ray that begins within this many times that offset of the near
-/// plane at the near plane itself, as the CPU path's rays do.
+/// at a cap there, offset by 0.1% of the clipping range and at least 1,000 float epsilons
+/// (world lengths, which it adds in data coordinates; 9.1 to 9.7).
 constexpr double ShaderNearOffsetShare = 1e-3;
 constexpr double ShaderNearOffsetMinimum = 1000.0 * 1.1920928955078125e-7;
-constexpr double ShaderNearSlack = 2.0;
 
-/// \p range is the data range VTK's tables span.
-ShaderTables MakeShaderTables(const Scene& scene, const double range[2], double unitDistance);
+/// The view of a camera at \p position looking at \p focalPoint with the clipping range
+/// [near, far] and \p projection from world to normalised device coordinates
+/// (vtkCamera::GetCompositeProjectionTransformMatrix for the renderer's aspect, -1, 1), in the
+/// data coordinates of a volume placed by \p dataToWorld (vtkProp3D::GetMatrix).
+ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, double near,
+  double far, const glm::dmat4& projection, const glm::dmat4& dataToWorld);
+
+/// How the vertex shader (avrProxy.glsl) moves the box VTK draws so that every ray the CPU path
+/// integrates gets a fragment: the rasteriser drops pixels within its sub-pixel precision of
+/// the box's outline, and the cap of a camera inside the volume misses the rays that leave
+/// the box before it. The faces move out by Push (data lengths per axis) from Center; the cap
+/// (the vertices within CapTolerance of the plane dot(CapNormal, x) = CapOffset) grows about
+/// CapCenter by CapScale over the whole image, and its fragments draw every ray (avrMakeRay):
+/// the faces' draw none there.
+struct ShaderProxy
+{
+  glm::dvec3 Center{ 0.0 };
+  glm::dvec3 Push{ 0.0 };
+  bool Capped = false; // VTK draws a cap: the camera's near plane cuts the box
+  glm::dvec3 CapNormal{ 0.0 };
+  double CapOffset = 0.0;
+  double CapTolerance = -1.0; // negative: no vertex is on the cap
+  glm::dvec3 CapCenter{ 0.0 };
+  double CapScale = 1.0;
+};
+ShaderProxy MakeShaderProxy(const ShaderTables& tables, const ShaderView& view);
+
+/// What goes before VTK's vertex code (//VTK::ComputeClipPos::Impl): the box's vertex moved
+/// (avrProxyVertex), which VTK's code then reads in place of its input, to the last line that
+/// hands it to the fragment shader.
+extern const char* const ShaderProxyImplementation;
+
+/// Share of the box's extent each face moves out by, and no more than this share of the box's
+/// distance to the near plane (it must not reach it) or of VTK's cap offset (a face must stay
+/// clear of the cap). Measured: a ten-thousandth gives both random scenes whose outline pixels
+/// had no fragment theirs (a grazing ray, a corner); a thousandth too, but it moves every ray's
+/// start enough to lose 1 to 3 points of per-ray parity with the CPU path on the spike and the
+/// band (TestAdaptiveVolumeMapperAgreement).
+constexpr double ShaderProxyPush = 1e-4;
+/// The cap grows to this many times what covers the image (room for float on its far-out
+/// triangles); vertices and fragments count as on it within this share of the cap offset of its
+/// plane, or float's resolution of the box's coordinates where that is larger.
+constexpr double ShaderCapMargin = 2.0;
+constexpr double ShaderCapToleranceShare = 1e-2;
+constexpr double ShaderCapToleranceUlps = 16.0;
+
+/// \p range is the data range VTK's tables span; \p shifted: the texels are uploaded shifted.
+ShaderTables MakeShaderTables(
+  const Scene& scene, const double range[2], double unitDistance, bool shifted);
 
 /// A uniform's name and value (a scalar, a vector of 2 or 3, or an array of floats).
 struct ShaderUniform

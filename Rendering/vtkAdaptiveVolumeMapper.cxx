@@ -13,6 +13,7 @@
 #include "avrConstantsFS.h"
 #include "avrModelFS.h"
 #include "avrPaperFS.h"
+#include "avrProxyFS.h"
 #include "avrRayCastFS.h"
 #include "avrRiemannFS.h"
 
@@ -29,6 +30,8 @@
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkUniforms.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWeakPointer.h"
@@ -43,10 +46,12 @@ namespace
 {
 // VTK's template tags the GLSL goes into: the custom uniforms' declarations (VTK's less ours),
 // the declarations after computeRayDirection() (so after computeOpacity and computeColor), the
-// integration in place of the per-sample compositing inside the marching loop.
+// integration in place of the per-sample compositing inside the marching loop; in the vertex
+// shader, after the custom uniforms (VTK's), the box's vertex moved before VTK transforms it.
 const char* const CustomUniformsTag = "//VTK::CustomUniforms::Dec";
 const char* const DeclarationTag = "//VTK::ComputeRayDirection::Dec";
 const char* const ImplementationTag = "//VTK::Shading::Impl";
+const char* const VertexImplementationTag = "//VTK::ComputeClipPos::Impl";
 } // namespace
 
 struct vtkAdaptiveVolumeMapper::vtkInternals
@@ -67,7 +72,10 @@ struct vtkAdaptiveVolumeMapper::vtkInternals
   vtkSmartPointer<vtkImageData> Slab;     // a single-slice input made two points thick
   vtkImageData* SlabSource = nullptr;     // identity of the input it copies (not owned)
   vtkTimeStamp SlabTime;
-  vtkImageData* Integrated = nullptr; // what this frame integrates: the input or its slab
+  vtkImageData* Integrated = nullptr;    // what this frame integrates: the input or its slab
+  vtkSmartPointer<vtkImageData> Shifted; // its scalars shifted to unsigned texels
+  vtkImageData* ShiftedSource = nullptr; // identity of what it copies (not owned)
+  vtkTimeStamp ShiftedTime;
 };
 
 //------------------------------------------------------------------------------
@@ -166,8 +174,9 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
   {
     return true;
   }
-  in.Tables = avr::MakeShaderTables(
-    in.Model.GetScene(), in.Model.GetScalarRange(), property->GetScalarOpacityUnitDistance(0));
+  in.Tables = avr::MakeShaderTables(in.Model.GetScene(), in.Model.GetScalarRange(),
+    property->GetScalarOpacityUnitDistance(0),
+    avr::ShaderTexelsShifted(in.Model.GetField().GetScalarType(), in.Model.GetScalarRange()));
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   for (vtkTextureObject* texture : { in.Blocks.Get(), in.Transfer.Get() })
   {
@@ -236,6 +245,10 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
     DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
   shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
   shaderProperty->AddFragmentShaderReplacement(CustomUniformsTag, true, custom, false);
+  shaderProperty->AddVertexShaderReplacement(
+    CustomUniformsTag, true, std::string(CustomUniformsTag) + "\n" + avrProxyFS, false);
+  shaderProperty->AddVertexShaderReplacement(VertexImplementationTag, true,
+    std::string(avr::ShaderProxyImplementation) + VertexImplementationTag, false);
   in.ShaderVolume = vol;
   in.ShaderDefines = defines;
   in.CustomDeclarations = custom;
@@ -251,6 +264,10 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
     for (const char* tag : { CustomUniformsTag, DeclarationTag, ImplementationTag })
     {
       shaderProperty->ClearFragmentShaderReplacement(tag, true);
+    }
+    for (const char* tag : { CustomUniformsTag, VertexImplementationTag })
+    {
+      shaderProperty->ClearVertexShaderReplacement(tag, true);
     }
     vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
     for (int i = uniforms->GetNumberOfUniforms() - 1; i >= 0; --i)
@@ -371,6 +388,34 @@ vtkImageData* vtkAdaptiveVolumeMapper::SlabOf(vtkImageData* image)
 }
 
 //------------------------------------------------------------------------------
+vtkImageData* vtkAdaptiveVolumeMapper::ShiftedOf(vtkImageData* image)
+{
+  vtkInternals& in = *this->Internals;
+  if (in.Shifted && in.ShiftedTime > image->GetMTime() && in.ShiftedSource == image)
+  {
+    return in.Shifted;
+  }
+  vtkDataArray* from = this->SelectedScalars(image, nullptr);
+  const bool bytes = from->GetDataType() == VTK_SIGNED_CHAR;
+  vtkSmartPointer<vtkDataArray> to = vtkSmartPointer<vtkDataArray>::Take(bytes
+      ? static_cast<vtkDataArray*>(vtkUnsignedCharArray::New())
+      : static_cast<vtkDataArray*>(vtkUnsignedShortArray::New()));
+  const double shift = bytes ? 128.0 : 32768.0; // 2^(n - 1): the signed range onto the unsigned
+  to->SetName(from->GetName());
+  to->SetNumberOfTuples(from->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
+  {
+    to->SetTuple1(i, from->GetTuple1(i) + shift);
+  }
+  in.Shifted = vtkSmartPointer<vtkImageData>::New();
+  in.Shifted->CopyStructure(image);
+  in.Shifted->GetPointData()->SetScalars(to);
+  in.ShiftedSource = image;
+  in.ShiftedTime.Modified();
+  return in.Shifted;
+}
+
+//------------------------------------------------------------------------------
 void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
@@ -404,8 +449,8 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
     this->RenderStock(ren, vol, reason);
     return;
   }
-  const std::string imprecise =
-    avr::ShaderPrecisionWarning(in.Model.GetField(), in.Model.GetScalarRange());
+  const std::string imprecise = avr::ShaderPrecisionWarning(
+    in.Model.GetField(), in.Model.GetScalarRange(), in.Tables.TexelsShifted);
   if (!imprecise.empty() && imprecise != in.PrecisionWarning)
   {
     vtkWarningMacro(<< imprecise);
@@ -416,22 +461,37 @@ void vtkAdaptiveVolumeMapper::RenderInput(vtkRenderer* ren, vtkVolume* vol)
   // One table sample distance for every step (a voxel): tau undoes its correction.
   this->SetSampleDistance(static_cast<float>(in.Tables.VoxelSize));
   vtkCamera* camera = ren->GetActiveCamera();
-  glm::dmat4 dataToWorld;
+  vtkMatrix4x4* worldToDevice =
+    camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  glm::dmat4 dataToWorld, projection;
   for (int r = 0; r < 4; ++r)
   {
     for (int c = 0; c < 4; ++c)
     {
       dataToWorld[c][r] = vol->GetMatrix()->GetElement(r, c); // GLM is column-major
+      projection[c][r] = worldToDevice->GetElement(r, c);
     }
   }
   in.View =
     avr::ViewInData(glm::make_vec3(camera->GetPosition()), glm::make_vec3(camera->GetFocalPoint()),
-      camera->GetClippingRange()[0], camera->GetClippingRange()[1], dataToWorld);
+      camera->GetClippingRange()[0], camera->GetClippingRange()[1], projection, dataToWorld);
   in.Blocks->Activate();
   in.Transfer->Activate();
   this->SetUniforms(vol);
   this->InstallShader(vol);
+  // VTK uploads what TransformedInputs holds: the scalars shifted where GL's signed texels
+  // cannot hold them (the model reads the unshifted ones).
+  vtkDataSet* uploaded = this->TransformedInputs[0];
+  if (in.Tables.TexelsShifted)
+  {
+    this->TransformedInputs[0] = this->ShiftedOf(in.Integrated);
+  }
+  else
+  {
+    in.Shifted = nullptr; // not held for an input that no longer needs it
+  }
   this->Superclass::GPURender(ren, vol);
+  this->TransformedInputs[0] = uploaded;
   in.Transfer->Deactivate();
   in.Blocks->Deactivate();
 }

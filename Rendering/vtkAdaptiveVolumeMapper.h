@@ -38,7 +38,13 @@
  * and opaque geometry).
  *
  * A volume with one point along an axis is drawn, as on the CPU path, as a slab one spacing
- * thick (VTK's ray caster would draw no box for it).
+ * thick (VTK's ray caster would draw no box for it). Signed 8- and 16-bit scalars that reach
+ * their type's least value are uploaded through a copy shifted to the unsigned type (GL's
+ * signed texels hold -128 as -127), one byte or two per voxel more. The box VTK draws is moved
+ * in the vertex shader so that every ray the CPU path integrates gets a fragment: out by a
+ * ten-thousandth of its size (the rasteriser drops pixels at its outline), and for a camera
+ * inside the volume VTK's cap at the near plane grows over the whole image, each ray then
+ * starting at the near plane as on the CPU path.
  *
  * With EvaluationOutput on, each pixel holds (evaluations, steps, truncated, 0) of its ray
  * instead of colour, truncated being -1 where the ray stopped before its end without reaching
@@ -222,6 +228,9 @@ private:
   void RenderInput(vtkRenderer* ren, vtkVolume* vol);
   // A single-slice image as two points one spacing apart (cached), or nullptr for others.
   vtkImageData* SlabOf(vtkImageData* image);
+  // \p image with its 8- or 16-bit signed scalars shifted to the unsigned type of their width
+  // (cached), which GL's texels hold whole (avr::ShaderTexelsShifted).
+  vtkImageData* ShiftedOf(vtkImageData* image);
   // The superclass's own rendering, warning once per reason.
   void RenderStock(vtkRenderer* ren, vtkVolume* vol, const std::string& reason);
   // The GLSL for the current settings, into the volume's shader property.

@@ -30,11 +30,15 @@ SHADER_PREFIX = "avr"
 # VTK's template tags the GLSL relies on, as the compiled mapper's: custom uniforms are declared
 # at the first (VTK's declarations less ours, which the GLSL declares: VTK would declare a
 # sampler as an int), the integrator's functions after computeRayDirection() at the second, the
-# integration replaces the per-sample compositing inside the marching loop at the third.
+# integration replaces the per-sample compositing inside the marching loop at the third; in the
+# vertex shader, after the custom uniforms (VTK's), the box's vertex is moved before VTK
+# transforms it.
 CUSTOM_UNIFORMS_TAG = "//VTK::CustomUniforms::Dec"
 DECLARATION_TAG = "//VTK::ComputeRayDirection::Dec"
 IMPLEMENTATION_TAG = "//VTK::Shading::Impl"
+VERTEX_IMPLEMENTATION_TAG = "//VTK::ComputeClipPos::Impl"
 REQUIRED_TAGS = (CUSTOM_UNIFORMS_TAG, DECLARATION_TAG, IMPLEMENTATION_TAG)
+VERTEX_TAGS = (CUSTOM_UNIFORMS_TAG, VERTEX_IMPLEMENTATION_TAG)
 
 _DEFAULTS = _core.defaults()
 # The enumerations' ranges (clamped, as vtkSetClampMacro does; the mapper has no reference).
@@ -225,6 +229,8 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
             shader = volume.GetShaderProperty()
             for tag in REQUIRED_TAGS:
                 shader.ClearFragmentShaderReplacement(tag, True)
+            for tag in VERTEX_TAGS:
+                shader.ClearVertexShaderReplacement(tag, True)
             uniforms = shader.GetFragmentCustomUniforms()
             for name in [uniforms.GetNthUniformName(i)
                          for i in range(uniforms.GetNumberOfUniforms())]:
@@ -247,10 +253,12 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         """(name, integer, values) of the shader's uniforms for this frame's camera."""
         renderer = self._renderer(volume)
         camera = renderer.GetActiveCamera()
-        matrix = volume.GetMatrix()
-        data_to_world = [[matrix.GetElement(r, c) for c in range(4)] for r in range(4)]
+        rows = lambda m: [[m.GetElement(r, c) for c in range(4)] for r in range(4)]  # noqa: E731
+        projection = camera.GetCompositeProjectionTransformMatrix(
+            renderer.GetTiledAspectRatio(), -1.0, 1.0)
         return self._scene.uniforms(self._valid, camera.GetPosition(), camera.GetFocalPoint(),
-                                    camera.GetClippingRange(), data_to_world,
+                                    camera.GetClippingRange(), rows(projection),
+                                    rows(volume.GetMatrix()),
                                     self._blocks.GetTextureUnit(),
                                     self._transfer.GetTextureUnit())
 
@@ -298,6 +306,12 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         shader.AddFragmentShaderReplacement(DECLARATION_TAG, True,
                                             DECLARATION_TAG + declarations, False)
         shader.AddFragmentShaderReplacement(IMPLEMENTATION_TAG, True, "avrCastRay();\n", False)
+        shader.AddVertexShaderReplacement(CUSTOM_UNIFORMS_TAG, True,
+                                          CUSTOM_UNIFORMS_TAG + "\n" + self._sources["proxy"],
+                                          False)
+        shader.AddVertexShaderReplacement(
+            VERTEX_IMPLEMENTATION_TAG, True,
+            _core.SHADER_PROXY_IMPLEMENTATION + VERTEX_IMPLEMENTATION_TAG, False)
         self._installed = installed
 
     def _set_uniforms(self, volume):

@@ -444,7 +444,8 @@ PYBIND11_MODULE(_core, m)
           throw std::invalid_argument("range needs 2 values");
         }
         return ShaderScene{ avr::MakeShaderTables(
-          avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), unitDistance) };
+          avr::Scene{ &image.Field, &image.Transfer, &image.Index }, range.data(), unitDistance,
+          false) }; // VTK uploads what the Python variant is given
       }),
       py::arg("scene"), py::arg("range"), py::arg("unit_distance"))
     .def_property_readonly("block_count",
@@ -480,22 +481,29 @@ PYBIND11_MODULE(_core, m)
       "uniforms",
       [](const ShaderScene& s, const py::dict& settings, const std::vector<double>& position,
         const std::vector<double>& focalPoint, const std::vector<double>& clippingRange,
-        Doubles dataToWorld, int blockUnit, int transferUnit) {
-        if (clippingRange.size() != 2 || dataToWorld.ndim() != 2 || dataToWorld.shape(0) != 4 ||
-          dataToWorld.shape(1) != 4)
-        {
-          throw std::invalid_argument("clipping_range needs 2 values, data_to_world 4 x 4");
-        }
-        glm::dmat4 matrix;
-        for (int r = 0; r < 4; ++r)
-        {
-          for (int c = 0; c < 4; ++c)
+        Doubles projection, Doubles dataToWorld, int blockUnit, int transferUnit) {
+        auto matrix = [](Doubles m, const char* name) {
+          if (m.ndim() != 2 || m.shape(0) != 4 || m.shape(1) != 4)
           {
-            matrix[c][r] = dataToWorld.at(r, c); // numpy rows, GLM columns
+            throw std::invalid_argument(std::string(name) + " needs 4 x 4 values");
           }
+          glm::dmat4 out;
+          for (int r = 0; r < 4; ++r)
+          {
+            for (int c = 0; c < 4; ++c)
+            {
+              out[c][r] = m.at(r, c); // numpy rows, GLM columns
+            }
+          }
+          return out;
+        };
+        if (clippingRange.size() != 2)
+        {
+          throw std::invalid_argument("clipping_range needs 2 values");
         }
         const avr::ShaderView view = avr::ViewInData(Vec3(position, "position"),
-          Vec3(focalPoint, "focal_point"), clippingRange[0], clippingRange[1], matrix);
+          Vec3(focalPoint, "focal_point"), clippingRange[0], clippingRange[1],
+          matrix(projection, "projection"), matrix(dataToWorld, "data_to_world"));
         py::list out;
         for (const avr::ShaderUniform& u : avr::ShaderUniforms(
                MakeSettings(settings, s.Tables.VoxelSize), s.Tables, view, blockUnit, transferUnit))
@@ -505,9 +513,11 @@ PYBIND11_MODULE(_core, m)
         return out;
       },
       py::arg("settings"), py::arg("position"), py::arg("focal_point"), py::arg("clipping_range"),
-      py::arg("data_to_world"), py::arg("block_unit"), py::arg("transfer_unit"),
+      py::arg("projection"), py::arg("data_to_world"), py::arg("block_unit"),
+      py::arg("transfer_unit"),
       "(name, integer, values) of every uniform the GLSL declares, for settings in voxel units, "
-      "a camera (position, focal point, clipping range) viewing a volume placed by "
+      "a camera (position, focal point, clipping range, its 4 x 4 matrix from world to device "
+      "coordinates) viewing a volume placed by "
       "data_to_world (its 4 x 4 matrix) and the texture units of the two samplers.");
 
   m.def(
@@ -517,7 +527,7 @@ PYBIND11_MODULE(_core, m)
       {
         throw std::invalid_argument("range needs 2 values");
       }
-      return avr::ShaderPrecisionWarning(scene.Field, range.data());
+      return avr::ShaderPrecisionWarning(scene.Field, range.data(), false);
     },
     py::arg("scene"), py::arg("range"),
     "Empty where float positions and GL's texels resolve the volume (range: its scalars'), "
@@ -563,6 +573,7 @@ PYBIND11_MODULE(_core, m)
     "The warning a mapper gives when it falls back to the stock ray caster.");
   m.def("is_shader_uniform", &avr::IsShaderUniform, py::arg("name"),
     "Whether a custom uniform of the shader property is one of the GLSL's own.");
+  m.attr("SHADER_PROXY_IMPLEMENTATION") = avr::ShaderProxyImplementation;
   m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations, py::arg("vtk_declarations"),
     "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");
 

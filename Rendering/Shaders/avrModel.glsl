@@ -49,9 +49,11 @@ uniform vec3 avr_dimensions;   // points per axis
 uniform vec2 avr_texelMap;
 uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset length
 // The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x
-// on it, .y on the farthest plane VTK may start the rays of a camera inside the volume at.
+// on it, .y on the cap VTK clips the box at where the plane cuts the box (avr_nearCapped),
+// whose fragments lie within .z of it (avr::ShaderProxy).
 uniform vec3 avr_nearNormal;
-uniform vec2 avr_nearOffsets;
+uniform vec3 avr_nearOffsets;
+uniform int avr_nearCapped;
 // With AVR_WHOLE_BOUNDS: the box of the whole dataset this volume is a brick of, in index
 // coordinates (avr::Volume::SetWholeBounds).
 uniform vec3 avr_wholeMin;
@@ -116,6 +118,16 @@ bool avrClipToBox(vec3 lo, vec3 hi, avrRay ray, inout float t0, inout float t1)
   return t1 > t0;
 }
 
+// The point of this pixel's ray at window depth z, in data coordinates.
+vec3 avrPixelPoint(float z)
+{
+  vec2 window = 2.0 * (gl_FragCoord.xy - in_windowLowerLeftCorner) * in_inverseWindowSize - 1.0;
+  float depth = (2.0 * z - gl_DepthRange.near - gl_DepthRange.far) / gl_DepthRange.diff;
+  vec4 p = in_inverseVolumeMatrix[0] * in_inverseModelViewMatrix * in_inverseProjectionMatrix *
+    vec4(window, depth, 1.0);
+  return p.xyz / p.w;
+}
+
 // The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
 // plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
 // the opaque geometry in the depth buffer or a clipping plane (g_rayTermination).
@@ -124,32 +136,52 @@ bool avrMakeRay(out avrRay ray)
   // g_dirStep is one in_sampleDistance of dataset length, in texture coordinates; texel i
   // is centred at (i + 0.5) / N.
   vec3 texPerLength = g_dirStep / in_sampleDistance;
+  vec3 origin = ip_textureCoords.xyz;
+  float t0 =
+    dot(g_rayOrigin - g_rayJitter - origin, texPerLength) / dot(texPerLength, texPerLength);
+  if (avr_nearCapped != 0)
+  {
+    // A camera inside the volume: VTK's cap, grown by avrProxyVertex over the whole image,
+    // draws every ray, from the near plane as the CPU path's; the faces beyond it draw none.
+    // The grown cap's vertices lie far out, where float interpolation blurs the ray: it is
+    // remade from the pixel's window position.
+    vec3 near = avrPixelPoint(gl_FragCoord.z);
+    vec3 along = normalize(avrPixelPoint(1.0) - near);
+    texPerLength = (ip_inverseTextureDataAdjusted * vec4(along, 0.0)).xyz;
+    origin = (ip_inverseTextureDataAdjusted * vec4(near, 1.0)).xyz;
+    float fromCap = dot(avr_nearNormal, origin * avr_dimensions - 0.5) - avr_nearOffsets.y;
+    if (abs(fromCap) > avr_nearOffsets.z)
+    {
+      return false;
+    }
+  }
   float lengthSquared = dot(texPerLength, texPerLength);
-  ray.IndexOrigin = ip_textureCoords.xyz * avr_dimensions - 0.5;
+  ray.IndexOrigin = origin * avr_dimensions - 0.5;
   ray.IndexDirection = texPerLength * avr_dimensions;
   // The grid's box; an axis with one point is a slab one spacing thick.
   vec3 lo = mix(vec3(0.0), vec3(-0.5), lessThan(avr_dimensions, vec3(1.5)));
   vec3 hi = max(avr_dimensions - 1.0, vec3(0.5));
-  float t0 = dot(g_rayOrigin - g_rayJitter - ip_textureCoords.xyz, texPerLength) / lengthSquared;
-  float t1 = dot(g_rayTermination - ip_textureCoords.xyz, texPerLength) / lengthSquared;
+  float t1 = dot(g_rayTermination - origin, texPerLength) / lengthSquared;
   t0 = max(t0, 0.0);
-  // A camera inside the volume: VTK starts its rays a little beyond the near plane, where it
-  // clips the box; they start at the near plane, as the CPU path's do.
   float towards = dot(avr_nearNormal, ray.IndexDirection);
   float tNear = -AVR_INFINITY;
   if (towards > 0.0)
   {
-    float atOrigin = dot(avr_nearNormal, ray.IndexOrigin);
-    tNear = (avr_nearOffsets.x - atOrigin) / towards;
-    if (t0 > tNear && t0 <= (avr_nearOffsets.y - atOrigin) / towards)
-    {
-      t0 = tNear;
-    }
+    tNear = (avr_nearOffsets.x - dot(avr_nearNormal, ray.IndexOrigin)) / towards;
+  }
+  if (avr_nearCapped != 0 && t0 * towards <= avr_nearOffsets.z)
+  {
+    t0 = tNear; // else a clipping plane starts it beyond the cap
   }
   bool hit = avrClipToBox(lo, hi, ray, t0, t1);
-  ray.T0 = t0;
-  ray.T1 = t1;
-  ray.BudgetLength = t1 - t0;
+  // The ray from where it enters the box (clamped to it against rounding), not from the proxy
+  // outside it: the skip over empty blocks starts in a block (from the proxy moved out by a
+  // thousandth, each of the 269 rays of the 0.5 mm head that see nothing took 12 evaluations).
+  ray.IndexOrigin = clamp(ray.IndexOrigin + t0 * ray.IndexDirection, lo, hi);
+  tNear -= t0;
+  ray.T0 = 0.0;
+  ray.T1 = t1 - t0;
+  ray.BudgetLength = ray.T1;
 #if AVR_WHOLE_BOUNDS
   // From the near plane, where the CPU path's rays start, through the whole dataset's box.
   float w0 = tNear;

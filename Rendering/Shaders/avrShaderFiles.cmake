@@ -7,6 +7,7 @@ set(avr_shader_files
   "${CMAKE_CURRENT_LIST_DIR}/avrBudget.glsl"
   "${CMAKE_CURRENT_LIST_DIR}/avrModel.glsl"
   "${CMAKE_CURRENT_LIST_DIR}/avrPaper.glsl"
+  "${CMAKE_CURRENT_LIST_DIR}/avrProxy.glsl"
   "${CMAKE_CURRENT_LIST_DIR}/avrRayCast.glsl"
   "${CMAKE_CURRENT_LIST_DIR}/avrRiemann.glsl"
   "${CMAKE_CURRENT_LIST_DIR}/../../Core/avrConstants.h")

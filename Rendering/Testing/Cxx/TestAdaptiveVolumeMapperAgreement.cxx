@@ -28,8 +28,9 @@ const double Tolerances[3] = { 0.01, 0.005, 0.001 };
 constexpr double CostRatioBound = 1.05;
 // The same midpoint sum on both paths (measured: 6e-5 at most, on the spike).
 constexpr double MidpointFloorBound = 1e-4;
-// The paper control on both paths (measured: 1.2e-4 at most, on the spike; the same steps on
-// every ray).
+// The paper control on both paths, on the rays that take the same steps (measured: 1.6e-4 at
+// most, on the spike), and how many do (measured: all but 0.2% on the band, where float turns a
+// step's acceptance on two rays, which then differ by 2.7e-3, as the control's errors do).
 constexpr double PaperFloorBound = 2e-4;
 constexpr double PaperSameSteps = 0.99;
 // How far the CPU path's camera is moved to show how many of its own steps float-sized
@@ -128,18 +129,21 @@ int Check(const char* name, vtkImageData* data, const char* preset, int size, bo
     int truncated = 0;
     vtkSmartPointer<vtkImageData> gpu = scene.ColourAndEvaluations(&truncated);
     const double same = avrtest::SameEvaluations(gpu, cpu, reference);
-    const double difference = avrtest::MaxDifference(scene.Colour(), cpu);
+    vtkSmartPointer<vtkImageData> colour = scene.Colour();
+    const double difference = avrtest::MaxDifference(colour, cpu, gpu);
     const bool ok = difference <= PaperFloorBound && same >= PaperSameSteps && truncated == 0;
-    std::printf("  paper control vs CPU paper: max %.2e, the same evaluations on %.1f%% %s\n",
-      difference, 100.0 * same, ok ? "" : "FAILED");
+    std::printf("  paper control vs CPU paper: the same evaluations on %.1f%%, max %.2e there "
+                "(%.2e on all) %s\n",
+      100.0 * same, difference, avrtest::MaxDifference(colour, cpu), ok ? "" : "FAILED");
     failures += ok ? 0 : 1;
   }
   scene.Mapper->SetErrorControlToBudget();
   return failures;
 }
 
-// The midpoint floor with \p data's values spread over each type's range (measured before the
-// shader mapped 16-bit texels itself: 7.0e-4 on unsigned short here).
+// The midpoint floor with \p data's values spread over each type's whole range, which the
+// mapper uploads shifted for the signed ones (measured before the shader mapped 16-bit texels
+// itself: 7.0e-4 on unsigned short here).
 int CheckScalarTypes(vtkImageData* data)
 {
   struct Type
@@ -148,10 +152,9 @@ int CheckScalarTypes(vtkImageData* data)
     double Low, High;
   };
   const Type types[] = { { VTK_UNSIGNED_CHAR, 0, VTK_UNSIGNED_CHAR_MAX },
-    { VTK_SIGNED_CHAR, VTK_SIGNED_CHAR_MIN + 1, VTK_SIGNED_CHAR_MAX },
-    { VTK_UNSIGNED_SHORT, 0, VTK_UNSIGNED_SHORT_MAX },
-    { VTK_SHORT, VTK_SHORT_MIN + 1, VTK_SHORT_MAX }, { VTK_INT, -1e6, 1e6 },
-    { VTK_FLOAT, -1.0, 1.0 } };
+    { VTK_SIGNED_CHAR, VTK_SIGNED_CHAR_MIN, VTK_SIGNED_CHAR_MAX },
+    { VTK_UNSIGNED_SHORT, 0, VTK_UNSIGNED_SHORT_MAX }, { VTK_SHORT, VTK_SHORT_MIN, VTK_SHORT_MAX },
+    { VTK_INT, -1e6, 1e6 }, { VTK_FLOAT, -1.0, 1.0 } };
   double range[2];
   data->GetPointData()->GetScalars()->GetRange(range);
   int failures = 0;

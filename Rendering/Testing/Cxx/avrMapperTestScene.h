@@ -194,14 +194,22 @@ struct Scene
   }
 };
 
-// The largest channel difference of two images' "RGBA" arrays over all pixels.
-inline double MaxDifference(vtkImageData* a, vtkImageData* b)
+// The largest channel difference of two images' "RGBA" arrays over all pixels, or over those
+// where \p evaluations (of \p a) and \p b hold the same "Evaluations" (the same steps).
+inline double MaxDifference(vtkImageData* a, vtkImageData* b, vtkImageData* evaluations = nullptr)
 {
   vtkDataArray* x = a->GetPointData()->GetArray("RGBA");
   vtkDataArray* y = b->GetPointData()->GetArray("RGBA");
+  vtkDataArray* steps =
+    evaluations ? evaluations->GetPointData()->GetArray("Evaluations") : nullptr;
+  vtkDataArray* otherSteps = b->GetPointData()->GetArray("Evaluations");
   double worst = 0.0;
   for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
   {
+    if (steps && steps->GetTuple1(p) != otherSteps->GetTuple1(p))
+    {
+      continue;
+    }
     for (int c = 0; c < 4; ++c)
     {
       worst = std::max(worst, std::abs(x->GetComponent(p, c) - y->GetComponent(p, c)));

@@ -54,11 +54,21 @@ HEAD_PIXELS = 48
 # VTK's own names the GLSL reads (Rendering/Shaders): a VTK that renames one fails to compile it.
 VTK_IDENTIFIERS = ("g_dirStep", "g_exit", "g_fragColor", "g_rayJitter", "g_rayOrigin",
                    "g_rayTermination", "in_sampleDistance", "in_volume", "in_volume_scale",
-                   "in_volume_bias", "computeColor", "computeOpacity")
+                   "in_volume_bias", "computeColor", "computeOpacity", "in_inverseWindowSize",
+                   "in_windowLowerLeftCorner", "in_inverseProjectionMatrix",
+                   "in_inverseModelViewMatrix", "in_inverseVolumeMatrix",
+                   "ip_inverseTextureDataAdjusted")
 TAG_MARKERS = {
     "//VTK::CustomUniforms::Dec": "custom uniforms but the integrator's",
     "//VTK::ComputeRayDirection::Dec": "#define AVR_PIECE_SEARCH_STEPS",
     "//VTK::Shading::Impl": "avrCastRay();",
+}
+# The vertex shader's: the box's vertex is moved where VTK's code reads in_vertexPos, up to the
+# line that hands it to the fragment shader.
+VERTEX_IDENTIFIERS = ("ip_vertexPos = in_vertexPos;",)
+VERTEX_TAG_MARKERS = {
+    "//VTK::CustomUniforms::Dec": "vec3 avrProxyVertex(vec3 p)",
+    "//VTK::ComputeClipPos::Impl": "avrProxyVertex(in_vertexPos);",
 }
 
 
@@ -216,7 +226,8 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
 
         @calldata_type(VTK_OBJECT)
         def grab(caller, event, program):
-            sources.append(program.GetFragmentShader().GetSource())
+            sources.append((program.GetFragmentShader().GetSource(),
+                            program.GetVertexShader().GetSource()))
 
         tag = self.mapper.AddObserver(vtkCommand.UpdateShaderEvent, grab)
         self.window.Render()  # a program (re)built fires no UpdateShaderEvent: render twice
@@ -226,13 +237,16 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
                         "check that its fragment shader template still has the tags %s and "
                         "the names %s" % (vtkVersion.GetVTKVersion(), ", ".join(TAG_MARKERS),
                                           ", ".join(VTK_IDENTIFIERS)))
-        for name, marker in TAG_MARKERS.items():
-            self.assertIn(marker, sources[-1],
-                          "VTK %s's ray-caster fragment shader has no %s: the adaptive GLSL "
-                          "cannot be installed" % (vtkVersion.GetVTKVersion(), name))
-        for name in VTK_IDENTIFIERS:
-            self.assertIn(name, sources[-1], "VTK %s's ray-caster fragment shader has no %s"
-                          % (vtkVersion.GetVTKVersion(), name))
+        for source, stage, markers, identifiers in (
+                (sources[-1][0], "fragment", TAG_MARKERS, VTK_IDENTIFIERS),
+                (sources[-1][1], "vertex", VERTEX_TAG_MARKERS, VERTEX_IDENTIFIERS)):
+            for name, marker in markers.items():
+                self.assertIn(marker, source,
+                              "VTK %s's ray-caster %s shader has no %s: the adaptive GLSL "
+                              "cannot be installed" % (vtkVersion.GetVTKVersion(), stage, name))
+            for name in identifiers:
+                self.assertIn(name, source, "VTK %s's ray-caster %s shader has no %s"
+                              % (vtkVersion.GetVTKVersion(), stage, name))
 
     def test_3_baselines(self):
         self.window.Render()
@@ -643,8 +657,9 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
         renderer.ResetCamera()
         with open(log) as text:
             self.assertIn("farther than float positions resolve", text.read())
-        # Signed 8-bit scalars that reach -128, which GL's texels hold as -127: said too, and
-        # not for -127.
+        # Signed 8-bit scalars that reach -128, which GL's signed texels hold as -127: the
+        # compiled mapper uploads them shifted (the random scenes' (1, 912) and (2, 604) check
+        # the image), the Python one cannot and says so; not for -127.
         values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
         unit = (values - values.min()) / (values.max() - values.min())
         said = []
@@ -661,7 +676,7 @@ class TestAdaptiveVolumeMapper(unittest.TestCase):
             vtkOutputWindow.SetInstance(previous)
             with open(log) as text:
                 said.append("signed texels" in text.read())
-        self.assertEqual(said, [True, False])
+        self.assertEqual(said, [not adaptivevolume.COMPILED, False])
         mapper.SetInputData(image)
         opacity.RemoveAllPoints()
         window.Render()

@@ -40,34 +40,22 @@ GL_TOLERANCES = (0.01, 0.005)
 TYPES = (np.uint8, np.int8, np.uint16, np.int16, np.int32, np.float32, np.float64)
 TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty")
 # Scenes (seed, index) whose misses are known and not yet fixed: reported, not counted (README,
-# Known limits).
-KNOWN_MISSES = {
-    (1, 426): "GL: a ray grazing the box's silhouette within the rasteriser's sub-pixel "
-              "precision gets no fragment (seen: nothing drawn there), in a dense band (0.135 "
-              "on 1 of 215 rays)",
-    (1, 912): "GL: int8 scalars reaching -128, which GL's signed texels hold as -127 (the "
-              "mapper warns): 0.011 on 1 of 23 rays",
-    (2, 256): "GL: a ray clipping a corner of the box over less than a voxel, which VTK's ray "
-              "set-up drops as for the stock mapper (0.048 on 1 of 214 rays)",
-    (3, 123): "GL: camera inside a slab 2 points thick; rays that leave it within VTK's "
-              "near-plane offset (0.1% of a clipping range 10 radii deep) get no fragment, as "
-              "with the stock mapper (0.153 on 30% of the rays)",
-    # Found by the run of seed 2 on both paths (2026-12-17), missed by 2172c44's code too: the
-    # classes above.
-    (2, 604): "GL: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of 77 rays",
-    (2, 718): "GL: camera inside a slab 2 points thick, as (3, 123): no fragment, 0.054 on 45 "
-              "of 576 rays",
-    (2, 862): "GL: camera inside a slab 2 points thick, as (3, 123): no fragment, 0.019 on 15 "
-              "of 576 rays",
-    (2, 971): "GL: camera inside; the image's corner pixel gets no fragment from VTK's near-plane "
-              "cap (0.98 on 1 of 576 rays)",
+# Known limits). The Python variant cannot choose the texels VTK uploads.
+KNOWN_MISSES = {} if adaptivevolume.COMPILED else {
+    (1, 912): "GL, Python variant: int8 scalars reaching -128, which GL's signed texels hold "
+              "as -127 (the mapper warns): 0.011 on 1 of 23 rays",
+    (2, 604): "GL, Python variant: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of 77 "
+              "rays",
 }
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
 # past colour knots unseen, rays entering an alpha = 1 band in one thick step, and kinks of s
-# near a step's start where tau changes fast.
+# near a step's start where tau changes fast; on the GL path, pixels that got no fragment (a ray
+# grazing the box's outline or clipping its corner, cameras inside slabs two points thick whose
+# rays leave the box before VTK's cap, an inside camera's corner pixel) and int8's -128 texel.
 ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (3, 62), (4, 525), (4, 638), (5, 473),
                (5, 557), (5, 945), (6, 356), (6, 485), (6, 952), (7, 691), (7, 844), (7, 872),
-               (7, 904), (8, 182), (8, 295), (9, 216), (10, 376), (12, 965))
+               (7, 904), (8, 182), (8, 295), (9, 216), (10, 376), (12, 965),
+               (1, 426), (2, 256), (2, 718), (2, 862), (2, 971), (3, 123), (1, 912), (2, 604))
 
 
 def random_field(rng, dims):
@@ -280,7 +268,7 @@ def main():
             known += 1
             print("KNOWN  scene %d (seed %d): %s; %s" % (
                 index, seed, miss, "missed again" if failures else
-                "not run (CPU path only)" if gl is None and miss.startswith("GL:") else
+                "not run (CPU path only)" if gl is None and miss.startswith("GL") else
                 "now passes: take it off KNOWN_MISSES"))
             continue
         failed += 1 if failures else 0
