@@ -183,13 +183,14 @@ ShaderProxy MakeShaderProxy(const ShaderTables& tables, const ShaderView& view);
 /// hands it to the fragment shader.
 extern const char* const ShaderProxyImplementation;
 
-/// Share of the box's extent each face moves out by, and no more than this share of the box's
+/// Share of the box's extent each face moves out by (a thousandth: a sixtieth of a pixel where
+/// the box spans 16, over the rasteriser's 1/256), and no more than this share of the box's
 /// distance to the near plane (it must not reach it) or of VTK's cap offset (a face must stay
-/// clear of the cap). Measured: a ten-thousandth gives both random scenes whose outline pixels
-/// had no fragment theirs (a grazing ray, a corner); a thousandth too, but it moves every ray's
-/// start enough to lose 1 to 3 points of per-ray parity with the CPU path on the spike and the
-/// band (TestAdaptiveVolumeMapperAgreement).
-constexpr double ShaderProxyPush = 1e-4;
+/// clear of the cap). Measured: a ten-thousandth also gives both random scenes whose outline
+/// pixels had no fragment theirs, but the paper control then differs from the CPU path's by
+/// 2.1e-4 on the spike, over TestAdaptiveVolumeMapperAgreement's float bound (1.6e-4 here);
+/// a thousandth costs 1 to 3 points of per-ray parity on the spike and the band instead.
+constexpr double ShaderProxyPush = 1e-3;
 /// The cap grows to this many times what covers the image (room for float on its far-out
 /// triangles); vertices and fragments count as on it within this share of the cap offset of its
 /// plane, or float's resolution of the box's coordinates where that is larger.

@@ -42,7 +42,7 @@
  * their type's least value are uploaded through a copy shifted to the unsigned type (GL's
  * signed texels hold -128 as -127), one byte or two per voxel more. The box VTK draws is moved
  * in the vertex shader so that every ray the CPU path integrates gets a fragment: out by a
- * ten-thousandth of its size (the rasteriser drops pixels at its outline), and for a camera
+ * thousandth of its size (the rasteriser drops pixels at its outline), and for a camera
  * inside the volume VTK's cap at the near plane grows over the whole image, each ray then
  * starting at the near plane as on the CPU path.
  *
