@@ -305,7 +305,7 @@ ShaderProxy MakeShaderProxy(const ShaderTables& t, const ShaderView& view)
     return proxy;
   }
   // The cap: where the box's edges cross its plane.
-  const double capOffset = glm::dot(view.Normal, view.NearPoint) + view.CapOffset;
+  const double capPlane = glm::dot(view.Normal, view.NearPoint) + view.CapOffset;
   std::vector<glm::dvec3> cap;
   for (int c = 0; c < 8; ++c)
   {
@@ -314,14 +314,14 @@ ShaderProxy MakeShaderProxy(const ShaderTables& t, const ShaderView& view)
     {
       const int d = c | (1 << axis);
       const double to = glm::dot(view.Normal, corners[d]);
-      if (d != c && (at < capOffset) != (to < capOffset)) // each edge once, from its low end
+      if (d != c && (at < capPlane) != (to < capPlane)) // each edge once, from its low end
       {
-        cap.push_back(corners[c] + (corners[d] - corners[c]) * ((capOffset - at) / (to - at)));
+        cap.push_back(corners[c] + (corners[d] - corners[c]) * ((capPlane - at) / (to - at)));
       }
     }
   }
   proxy.CapNormal = view.Normal;
-  proxy.CapOffset = capOffset;
+  proxy.CapPlane = capPlane;
   proxy.CapTolerance = std::max(ShaderCapToleranceShare * view.CapOffset,
     ShaderCapToleranceUlps * std::numeric_limits<float>::epsilon() * largest);
   if (cap.empty())
@@ -395,7 +395,7 @@ std::vector<ShaderUniform> ShaderUniforms(
     f("avr_proxyCenter", v3(proxy.Center)),
     f("avr_proxyPush", v3(proxy.Push)),
     f("avr_capNormal", v3(proxy.CapNormal)),
-    f("avr_capPlane", { float(proxy.CapOffset), float(proxy.CapTolerance) }),
+    f("avr_capPlane", { float(proxy.CapPlane), float(proxy.CapTolerance) }),
     f("avr_capCenter", v3(proxy.CapCenter)),
     f("avr_capScale", { float(proxy.CapScale) }),
     f("avr_wholeMin", v3(t.WholeMin)),

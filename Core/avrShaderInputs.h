@@ -162,7 +162,7 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
 /// integrates gets a fragment: the rasteriser drops pixels within its sub-pixel precision of
 /// the box's outline, and the cap of a camera inside the volume misses the rays that leave
 /// the box before it. The faces move out by Push (data lengths per axis) from Center; the cap
-/// (the vertices within CapTolerance of the plane dot(CapNormal, x) = CapOffset) grows about
+/// (the vertices within CapTolerance of the plane dot(CapNormal, x) = CapPlane) grows about
 /// CapCenter by CapScale over the whole image, and its fragments draw every ray (avrMakeRay):
 /// the faces' draw none there.
 struct ShaderProxy
@@ -171,7 +171,7 @@ struct ShaderProxy
   glm::dvec3 Push{ 0.0 };
   bool Capped = false; // VTK draws a cap: the camera's near plane cuts the box
   glm::dvec3 CapNormal{ 0.0 };
-  double CapOffset = 0.0;
+  double CapPlane = 0.0;      // dot(CapNormal, x) on the cap
   double CapTolerance = -1.0; // negative: no vertex is on the cap
   glm::dvec3 CapCenter{ 0.0 };
   double CapScale = 1.0;
