@@ -115,6 +115,12 @@ bool ShaderTexelsShifted(ScalarType type, const double range[2])
 }
 
 //------------------------------------------------------------------------------
+double ShaderTexelShift(ScalarType type)
+{
+  return ShaderTexelUnit(type) + 1.0;
+}
+
+//------------------------------------------------------------------------------
 ShaderTables MakeShaderTables(
   const Scene& scene, const double range[2], double unitDistance, bool shifted)
 {
@@ -182,7 +188,7 @@ ShaderTables MakeShaderTables(
   // A texel k / unit holds the scalar k, or k - shift where the scalars were shifted into the
   // unsigned type of their width (whose unit is the signed one's twice plus one).
   const double signedUnit = ShaderTexelUnit(field.GetScalarType());
-  const double shift = shifted ? signedUnit + 1.0 : 0.0;
+  const double shift = shifted ? ShaderTexelShift(field.GetScalarType()) : 0.0;
   const double texelUnit = shifted ? 2.0 * signedUnit + 1.0 : signedUnit;
   t.TexelsShifted = shifted;
   t.TexelMap[0] = static_cast<float>(texelUnit / span);

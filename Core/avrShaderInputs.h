@@ -44,6 +44,8 @@ constexpr double ShaderMaxVoxelsFromOrigin = 262144.0;
 /// -1). The compiled mapper then uploads them shifted to the unsigned type of their width
 /// (k + 128, k + 32768), which holds every value; the Python one cannot choose what VTK uploads.
 bool ShaderTexelsShifted(ScalarType type, const double range[2]);
+/// What such scalars are shifted by: 2^(n - 1) (128, 32768), the signed range onto the unsigned.
+double ShaderTexelShift(ScalarType type);
 
 /// Empty where float positions resolve \p field and GL's texels hold its values (\p range,
 /// its scalars' range, uploaded \p shifted or not), else a warning that the image may be wrong.

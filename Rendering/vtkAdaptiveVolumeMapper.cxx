@@ -400,7 +400,7 @@ vtkImageData* vtkAdaptiveVolumeMapper::ShiftedOf(vtkImageData* image)
   vtkSmartPointer<vtkDataArray> to = vtkSmartPointer<vtkDataArray>::Take(bytes
       ? static_cast<vtkDataArray*>(vtkUnsignedCharArray::New())
       : static_cast<vtkDataArray*>(vtkUnsignedShortArray::New()));
-  const double shift = bytes ? 128.0 : 32768.0; // 2^(n - 1): the signed range onto the unsigned
+  const double shift = avr::ShaderTexelShift(in.Model.GetField().GetScalarType());
   to->SetName(from->GetName());
   to->SetNumberOfTuples(from->GetNumberOfTuples());
   for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
