@@ -538,11 +538,10 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
   const double stopT = settings.Tolerance * AVR_TERMINATION_FRACTION;
   const double roundOff = StepRoundOff * L;
   const double budget = AVR_BUDGET_SAFETY * settings.Tolerance * (1.0 - AVR_TERMINATION_FRACTION);
-  // A step at the floor passes; the margin is the one the ray's end snaps with. The floor
-  // follows the tolerance as the rule's error does, the square of the step.
-  const double floor = settings.MinStep / AVR_BELOW_MIN_STEP *
-      std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE)) +
-    roundOff;
+  // A step at the floor passes. The floor follows the tolerance as the rule's error does, the
+  // square of the step.
+  const double floorStep = settings.MinStep / AVR_BELOW_MIN_STEP *
+    std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE));
   auto sample = [&](double x) {
     ++result.Evaluations;
     return transfer.At(scene.Field->Sample(ray.IndexAt(x)));
@@ -602,7 +601,8 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
     {
       break;
     }
-    const double hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
+    const bool last = ray.T1 - t <= h + roundOff;
+    const double hs = last ? ray.T1 - t : h;
     // The step's ends that are not known (a at the start and after a skip, b but after a
     // halving): one evaluation written out, run twice only where both are missing.
     while (!haveA || !haveB)
@@ -640,13 +640,16 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
     const double hidden = hiddenLight(scene, ray, t, hs, a, m, b);
     const double endT = T * (1.0 - step.Value.Absorbed);
     const double allowed = earned(budget, ray, t + hs, endT);
-    if (hs > floor &&
+    // A step at the floor passes, the ray's last, snapped to its end, within round-off of it.
+    const double passAt = floorStep * (1.0 + AVR_STEP_SLACK) + (last ? roundOff : 0.0);
+    if (hs > passAt &&
       (step.Thickest > AVR_MAX_SEGMENT_DEPTH || std::isinf(hidden) ||
         spent.With(step, T, hidden).Total() > allowed))
     {
       ++result.Rejections;
       // Halved: the middle sample is the new end.
-      const double clampAt = hs > settings.MinStep + roundOff ? settings.MinStep : floor - roundOff;
+      const double clampAt =
+        hs > settings.MinStep * (1.0 + AVR_STEP_SLACK) ? settings.MinStep : floorStep;
       h = std::max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;

@@ -77,6 +77,15 @@
 #define AVR_BELOW_MIN_STEP 64.0
 #define AVR_FLOOR_TOLERANCE 0.005
 
+// Budget control: a step within this share of h_min, or of the floor, counts as on it (the
+// halvings land on either exactly). A share of the step, not of the ray's length, so that the
+// CPU and the GPU, whose round-off margins for the ray's length differ a thousandfold, judge
+// the same steps alike. Measured: with the GPU's margin (1e-6 of the ray's length) in its
+// place, the GPU passed untested the steps just above the floor that the CPU tests, and took
+// 3.3% fewer evaluations than the CPU on the head's thin band at epsilon = 0.001 (4% on the
+// benchmark's); the CPU path's steps are the same with either.
+#define AVR_STEP_SLACK 1e-3
+
 // Budget control: the longest distance between samples, in cells of the axis a ray crosses
 // fastest. Measured: at 3 (steps of 6 voxels on a grid of spacing 0.5 x 1 x 2), 1.3% of the
 // rays through Marschner-Lobb missed a faint layer by up to 0.013 at epsilon = 0.005.

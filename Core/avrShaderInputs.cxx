@@ -19,6 +19,18 @@ namespace
 // reconstruction jumps).
 constexpr float NoPiece = 1e30f;
 constexpr float NoSlopeBound = 1e30f;
+
+// The box in data coordinates, as avrMakeRay bounds it (an axis of one point: a slab).
+void DataBox(const ShaderTables& t, glm::dvec3& low, glm::dvec3& high)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const double a = t.Dimensions[k] < 2 ? -0.5 : 0.0;
+    const double b = std::max(t.Dimensions[k] - 1.0, 0.5);
+    low[k] = t.Origin[k] + std::min(a * t.Spacing[k], b * t.Spacing[k]);
+    high[k] = t.Origin[k] + std::max(a * t.Spacing[k], b * t.Spacing[k]);
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -257,6 +269,7 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
   view.Normal = glm::normalize(glm::transpose(glm::dmat3(dataToWorld)) * direction);
   view.CapOffset = std::max(ShaderNearOffsetShare * (far - near), ShaderNearOffsetMinimum);
   const glm::dmat4 fromDevice = toData * glm::inverse(projection);
+  view.DeviceToData = fromDevice;
   const double cap = glm::dot(view.Normal, view.NearPoint) + view.CapOffset;
   for (int c = 0; c < 4; ++c)
   {
@@ -274,15 +287,8 @@ ShaderView ViewInData(const glm::dvec3& position, const glm::dvec3& focalPoint, 
 //------------------------------------------------------------------------------
 ShaderProxy MakeShaderProxy(const ShaderTables& t, const ShaderView& view)
 {
-  // The box in data coordinates, as avrMakeRay bounds it (an axis of one point: a slab).
   glm::dvec3 low, high;
-  for (int k = 0; k < 3; ++k)
-  {
-    const double a = t.Dimensions[k] < 2 ? -0.5 : 0.0;
-    const double b = std::max(t.Dimensions[k] - 1.0, 0.5);
-    low[k] = t.Origin[k] + std::min(a * t.Spacing[k], b * t.Spacing[k]);
-    high[k] = t.Origin[k] + std::max(a * t.Spacing[k], b * t.Spacing[k]);
-  }
+  DataBox(t, low, high);
   glm::dvec3 corners[8];
   double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest, largest = 0.0;
   for (int c = 0; c < 8; ++c)
@@ -375,6 +381,41 @@ ShaderProxy MakeShaderProxy(const ShaderTables& t, const ShaderView& view)
 }
 
 //------------------------------------------------------------------------------
+ShaderPixelRays MakeShaderPixelRays(const ShaderTables& t, const ShaderView& view)
+{
+  auto unproject = [&view](double x, double y, double z) {
+    const glm::dvec4 q = view.DeviceToData * glm::dvec4(x, y, z, 1.0);
+    return glm::dvec3(q) / q.w;
+  };
+  glm::dvec3 low, high;
+  DataBox(t, low, high);
+  const glm::dvec3 centre = 0.5 * (low + high);
+  // The plane through the centre, at its device depth (there w > 0), or the near plane's.
+  double depth = -1.0;
+  if (glm::dot(view.Normal, centre - view.NearPoint) > 0.0)
+  {
+    const glm::dvec4 c = glm::inverse(view.DeviceToData) * glm::dvec4(centre, 1.0);
+    depth = c.z / c.w;
+  }
+  // Both are affine in (x, y): a plane of constant device depth is one of constant eye depth.
+  auto pointAt = [&](
+                   double x, double y) { return (unproject(x, y, depth) - t.Origin) / t.Spacing; };
+  auto directionAt = [&](
+                       double x, double y) { return unproject(x, y, 1.0) - unproject(x, y, -1.0); };
+  ShaderPixelRays rays;
+  rays.Point = pointAt(0.0, 0.0);
+  rays.PointX = pointAt(1.0, 0.0) - rays.Point;
+  rays.PointY = pointAt(0.0, 1.0) - rays.Point;
+  // Scaled to unit length at the image's centre, where float holds it best.
+  const glm::dvec3 d = directionAt(0.0, 0.0);
+  const double unit = 1.0 / glm::length(d);
+  rays.Direction = unit * d;
+  rays.DirectionX = unit * (directionAt(1.0, 0.0) - d);
+  rays.DirectionY = unit * (directionAt(0.0, 1.0) - d);
+  return rays;
+}
+
+//------------------------------------------------------------------------------
 const char* const ShaderProxyImplementation =
   "vec3 avr_vertexPos = avrProxyVertex(in_vertexPos);\n#define in_vertexPos avr_vertexPos\n";
 
@@ -393,7 +434,15 @@ std::vector<ShaderUniform> ShaderUniforms(
   const glm::dvec3 normal = view.Normal * t.Spacing;
   const double nearOffset = glm::dot(view.Normal, view.NearPoint - t.Origin);
   const ShaderProxy proxy = MakeShaderProxy(t, view);
+  const ShaderPixelRays rays = MakeShaderPixelRays(t, view);
   return {
+    f("avr_pixelPoint", v3(rays.Point)),
+    f("avr_pixelPointX", v3(rays.PointX)),
+    f("avr_pixelPointY", v3(rays.PointY)),
+    f("avr_pixelDirection", v3(rays.Direction)),
+    f("avr_pixelDirectionX", v3(rays.DirectionX)),
+    f("avr_pixelDirectionY", v3(rays.DirectionY)),
+    f("avr_spacing", v3(t.Spacing)),
     f("avr_nearNormal", v3(normal)),
     f("avr_nearOffsets",
       { float(nearOffset), float(nearOffset + view.CapOffset), float(proxy.CapTolerance) }),

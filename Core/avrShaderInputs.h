@@ -145,6 +145,7 @@ struct ShaderView
   glm::dvec3 Normal{ 0.0, 0.0, -1.0 }; // unit length, away from the camera
   double CapOffset = 0.0;              // from the near plane to VTK's cap (below)
   glm::dvec3 CapCorners[4];            // where the view frustum's edges cross the cap's plane
+  glm::dmat4 DeviceToData{ 1.0 };      // from normalised device coordinates
 };
 
 /// VTK starts the rays of a camera inside the volume beyond its near plane: it clips the box
@@ -180,6 +181,22 @@ struct ShaderProxy
 };
 ShaderProxy MakeShaderProxy(const ShaderTables& tables, const ShaderView& view);
 
+/// Each pixel's ray as the CPU path makes it (avr::IntegrateRow: through the pixel's centre,
+/// from the near plane towards the far one), as affine functions of the pixel's normalised
+/// device coordinates (x, y), which the fragment shader evaluates (avrMakeRay): a point of it,
+/// Point + x PointX + y PointY in index coordinates, on the plane parallel to the near plane
+/// through the box's centre (the near plane where the centre is not beyond it), and its
+/// direction, Direction + x DirectionX + y DirectionY in data coordinates. Computed in double,
+/// so that float rounds each ray once: VTK's ray set-up, interpolated over the box's faces, is
+/// off by some 1e-4 voxels, which moved the exact integral of a ray grazing a head's thin band
+/// by 1.4e-3 (the exact integrals of rays 2e-5 voxels apart differ there by 3e-4).
+struct ShaderPixelRays
+{
+  glm::dvec3 Point{ 0.0 }, PointX{ 0.0 }, PointY{ 0.0 };
+  glm::dvec3 Direction{ 0.0 }, DirectionX{ 0.0 }, DirectionY{ 0.0 };
+};
+ShaderPixelRays MakeShaderPixelRays(const ShaderTables& tables, const ShaderView& view);
+
 /// What goes before VTK's vertex code (//VTK::ComputeClipPos::Impl): the box's vertex moved
 /// (avrProxyVertex), which VTK's code then reads in place of its input, to the last line that
 /// hands it to the fragment shader.
@@ -188,10 +205,9 @@ extern const char* const ShaderProxyImplementation;
 /// Share of the box's extent each face moves out by (a thousandth: a sixtieth of a pixel where
 /// the box spans 16, over the rasteriser's 1/256), and no more than this share of the box's
 /// distance to the near plane (it must not reach it) or of VTK's cap offset (a face must stay
-/// clear of the cap). Measured: a ten-thousandth also gives both random scenes whose outline
-/// pixels had no fragment theirs, but the paper control then differs from the CPU path's by
-/// 2.1e-4 on the spike, over TestAdaptiveVolumeMapperAgreement's float bound (1.6e-4 here);
-/// a thousandth costs 1 to 3 points of per-ray parity on the spike and the band instead.
+/// clear of the cap). It decides which pixels get a fragment, and nothing of their rays, which
+/// are made from the pixels (ShaderPixelRays). Measured before they were: a ten-thousandth
+/// also gave both random scenes whose outline pixels had no fragment theirs.
 constexpr double ShaderProxyPush = 1e-3;
 /// The cap grows to this many times what covers the image (room for float on its far-out
 /// triangles); vertices and fragments count as on it within this share of the cap offset of its

@@ -44,7 +44,8 @@
  * in the vertex shader so that every ray the CPU path integrates gets a fragment: out by a
  * thousandth of its size (the rasteriser drops pixels at its outline), and for a camera
  * inside the volume VTK's cap at the near plane grows over the whole image, each ray then
- * starting at the near plane as on the CPU path.
+ * starting at the near plane as on the CPU path. Each fragment's ray is the CPU path's ray
+ * through its pixel, made from uniforms computed in double, not VTK's float ray set-up.
  *
  * With EvaluationOutput on, each pixel holds (evaluations, steps, truncated, 0) of its ray
  * instead of colour, truncated being -1 where the ray stopped before its end without reaching

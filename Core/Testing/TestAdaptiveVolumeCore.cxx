@@ -3,10 +3,14 @@
 // Unit tests of the VTK-free numerical core: closed forms, convergence orders, the reference's
 // own accuracy, and the hard cases along single rays.
 //
-//   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases | hostile
+//   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases | hostile |
+//                          pixel-rays
 #include "avrConstants.h"
 #include "avrIntegrator.h"
 #include "avrMarschnerLobb.h"
+#include "avrShaderInputs.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -644,6 +648,70 @@ void Hostile()
       "the reference stops at MaxStepsPerRay = 20 (steps)", r.Steps, 20);
   }
 }
+
+//------------------------------------------------------------------------------
+// The shader's pixel rays (ShaderPixelRays, affine in device coordinates) are the CPU path's
+// (IntegrateRow: through the near and far points the inverse projection gives each pixel), for
+// perspective and parallel cameras, outside the box and inside it, and a volume placed by a
+// matrix: every point on the CPU's ray, every direction along it, to double's round-off.
+void PixelRays()
+{
+  const double bound = 1e-12; // double's round-off, with room
+  ShaderTables t;
+  t.Dimensions = glm::ivec3(64, 40, 1);
+  t.Origin = glm::dvec3(-3.0, 7.0, 2.0);
+  t.Spacing = glm::dvec3(0.5, 1.5, 2.0);
+  const glm::dmat4 dataToWorld = glm::scale(
+    glm::translate(glm::dmat4(1.0), glm::dvec3(10.0, -4.0, 1.0)), glm::dvec3(1.0, 2.0, 1.0));
+  const glm::dvec3 up(0.1, 1.0, 0.2);
+  const glm::dvec3 focal =
+    glm::dvec3(dataToWorld * glm::dvec4(t.Origin + glm::dvec3(16.0, 30.0, 0.0), 1.0));
+  struct Camera
+  {
+    const char* Name;
+    glm::dvec3 Position;
+    bool Perspective;
+  };
+  for (const Camera& c :
+    { Camera{ "perspective, outside", focal + glm::dvec3(20.0, 30.0, 90.0), true },
+      Camera{ "perspective, inside", focal + glm::dvec3(1.0, 2.0, 0.5), true },
+      Camera{ "parallel, outside", focal + glm::dvec3(-40.0, 10.0, 70.0), false } })
+  {
+    const double near = 0.2, far = 300.0;
+    const glm::dmat4 view = glm::lookAt(c.Position, focal, up);
+    const glm::dmat4 projection =
+      (c.Perspective ? glm::perspective(glm::radians(30.0), 1.3, near, far)
+                     : glm::ortho(-20.0, 20.0, -15.0, 15.0, near, far)) *
+      view;
+    const ShaderView v = ViewInData(c.Position, focal, near, far, projection, dataToWorld);
+    const ShaderPixelRays rays = MakeShaderPixelRays(t, v);
+    const glm::dmat4 ndcToData = glm::inverse(projection * dataToWorld);
+    auto unproject = [&](double x, double y, double z) {
+      const glm::dvec4 q = ndcToData * glm::dvec4(x, y, z, 1.0);
+      return glm::dvec3(q) / q.w;
+    };
+    double offRay = 0.0, offDirection = 0.0;
+    for (double x : { -1.0, -0.3, 0.55, 1.0 })
+    {
+      for (double y : { -1.0, 0.2, 1.0 })
+      {
+        const glm::dvec3 a = unproject(x, y, -1.0), b = unproject(x, y, 1.0);
+        const glm::dvec3 along = glm::normalize(b - a);
+        const glm::dvec3 p =
+          t.Origin + t.Spacing * (rays.Point + x * rays.PointX + y * rays.PointY);
+        offRay = std::max(offRay, glm::length(glm::cross(p - a, along)) / glm::length(b - a));
+        const glm::dvec3 d =
+          glm::normalize(rays.Direction + x * rays.DirectionX + y * rays.DirectionY);
+        offDirection = std::max(offDirection, 1.0 - glm::dot(d, along));
+      }
+    }
+    const std::string name(c.Name);
+    Check(offRay < bound, (name + ": points off the CPU's rays (of their length)").c_str(), offRay,
+      bound);
+    Check(offDirection < bound, (name + ": directions off them (1 - cosine)").c_str(), offDirection,
+      bound);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -659,10 +727,12 @@ int main(int argc, char* argv[])
     HardCases();
   else if (which == "hostile")
     Hostile();
+  else if (which == "pixel-rays")
+    PixelRays();
   else
   {
-    std::fprintf(
-      stderr, "usage: %s closed-forms|convergence|reference|hard-cases|hostile\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s closed-forms|convergence|reference|hard-cases|hostile|pixel-rays\n", argv[0]);
     return 2;
   }
   std::printf("%d failed\n", Failures);

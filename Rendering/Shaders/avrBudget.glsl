@@ -444,10 +444,10 @@ avrRayResult avrIntegrateBudget(avrRay ray)
   float stopT = avr_tolerance * AVR_TERMINATION_FRACTION;
   float roundOff = AVR_STEP_ROUND_OFF * L;
   float budget = AVR_BUDGET_SAFETY * avr_tolerance * (1.0 - AVR_TERMINATION_FRACTION);
-  // A step at the floor passes; the margin is the one the ray's end snaps with. The floor
-  // follows the tolerance as the rule's error does, the square of the step.
+  // A step at the floor passes. The floor follows the tolerance as the rule's error does, the
+  // square of the step.
   float floorStep = avr_minStep / AVR_BELOW_MIN_STEP *
-      min(1.0, sqrt(avr_tolerance / AVR_FLOOR_TOLERANCE)) + roundOff;
+    min(1.0, sqrt(avr_tolerance / AVR_FLOOR_TOLERANCE));
 
   // Samples at most AVR_SAMPLE_CELLS cells apart along the axis the ray crosses fastest: the
   // reconstruction's features are a cell wide, and what falls between samples farther apart
@@ -507,7 +507,8 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     {
       break;
     }
-    float hs = (ray.T1 - t <= h + roundOff) ? ray.T1 - t : h;
+    bool last = ray.T1 - t <= h + roundOff;
+    float hs = last ? ray.T1 - t : h;
     // The step's ends that are not known (a at the start and after a skip, b but after a
     // halving): one evaluation written out, run twice only where both are missing.
     while (!haveA || !haveB)
@@ -544,13 +545,15 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     float hidden = avrHiddenLight(ray, t, hs, a, m, b);
     float endT = T * (1.0 - step.Value.Absorbed);
     float allowed = avrEarned(budget, ray, t + hs, endT);
-    if (hs > floorStep &&
+    // A step at the floor passes, the ray's last, snapped to its end, within round-off of it.
+    float passAt = floorStep * (1.0 + AVR_STEP_SLACK) + (last ? roundOff : 0.0);
+    if (hs > passAt &&
       (step.Thickest > AVR_MAX_SEGMENT_DEPTH || hidden >= AVR_INFINITY ||
         avrTotal(avrWith(spent, step, T, hidden)) > allowed))
     {
       ++result.Rejections;
       // Halved: the middle sample is the new end.
-      float clampAt = hs > avr_minStep + roundOff ? avr_minStep : floorStep - roundOff;
+      float clampAt = hs > avr_minStep * (1.0 + AVR_STEP_SLACK) ? avr_minStep : floorStep;
       h = max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;

@@ -51,6 +51,16 @@ uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset
 // The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x
 // on it, .y on the cap VTK clips the box at where the plane cuts the box (avr_nearCapped),
 // whose fragments lie within .z of it (avr::ShaderProxy).
+// The pixel's ray, affine in its device coordinates (x, y) (avr::ShaderPixelRays): a point,
+// avr_pixelPoint + x avr_pixelPointX + y avr_pixelPointY in index coordinates, and the
+// direction, likewise, in data coordinates; avr_spacing takes data to index lengths.
+uniform vec3 avr_pixelPoint;
+uniform vec3 avr_pixelPointX;
+uniform vec3 avr_pixelPointY;
+uniform vec3 avr_pixelDirection;
+uniform vec3 avr_pixelDirectionX;
+uniform vec3 avr_pixelDirectionY;
+uniform vec3 avr_spacing;
 uniform vec3 avr_nearNormal;
 uniform vec3 avr_nearOffsets;
 uniform int avr_nearCapped;
@@ -118,7 +128,8 @@ bool avrClipToBox(vec3 lo, vec3 hi, avrRay ray, inout float t0, inout float t1)
   return t1 > t0;
 }
 
-// The point of this pixel's ray at window depth z, in data coordinates.
+// The point of this pixel's ray at window depth z, in data coordinates, through VTK's float
+// matrices: enough to tell the cap's fragments by.
 vec3 avrPixelPoint(float z)
 {
   vec2 window = 2.0 * (gl_FragCoord.xy - in_windowLowerLeftCorner) * in_inverseWindowSize - 1.0;
@@ -128,55 +139,53 @@ vec3 avrPixelPoint(float z)
   return p.xyz / p.w;
 }
 
-// The ray of this fragment: the segment VTK's ray set-up leaves, from where the box, the near
-// plane or a clipping plane lets it start (g_rayOrigin less VTK's jitter) to the volume's exit,
-// the opaque geometry in the depth buffer or a clipping plane (g_rayTermination).
+// The ray of this fragment's pixel, as the CPU path's: through the pixel's centre, made from
+// uniforms computed in double (VTK's own, interpolated over the box's faces, is off by some
+// 1e-4 voxels). It runs from where the near plane, the box or a clipping plane lets it start
+// (g_rayOrigin less VTK's jitter, taken along it) to the volume's exit, the opaque geometry in
+// the depth buffer or a clipping plane (g_rayTermination).
 bool avrMakeRay(out avrRay ray)
 {
-  // g_dirStep is one in_sampleDistance of dataset length, in texture coordinates; texel i
-  // is centred at (i + 0.5) / N.
-  vec3 texPerLength = g_dirStep / in_sampleDistance;
-  vec3 origin = ip_textureCoords.xyz;
-  float t0 =
-    dot(g_rayOrigin - g_rayJitter - origin, texPerLength) / dot(texPerLength, texPerLength);
-  if (avr_nearCapped != 0)
-  {
-    // A camera inside the volume: VTK's cap, grown by avrProxyVertex over the whole image,
-    // draws every ray, from the near plane as the CPU path's; the faces beyond it draw none.
-    // The grown cap's vertices lie far out, where float interpolation blurs the ray: it is
-    // remade from the pixel's window position.
-    vec3 near = avrPixelPoint(gl_FragCoord.z);
-    vec3 along = normalize(avrPixelPoint(1.0) - near);
-    texPerLength = (ip_inverseTextureDataAdjusted * vec4(along, 0.0)).xyz;
-    origin = (ip_inverseTextureDataAdjusted * vec4(near, 1.0)).xyz;
-    float fromCap = dot(avr_nearNormal, origin * avr_dimensions - 0.5) - avr_nearOffsets.y;
-    if (abs(fromCap) > avr_nearOffsets.z)
-    {
-      return false;
-    }
-  }
-  float lengthSquared = dot(texPerLength, texPerLength);
-  ray.IndexOrigin = origin * avr_dimensions - 0.5;
-  ray.IndexDirection = texPerLength * avr_dimensions;
-  // The grid's box; an axis with one point is a slab one spacing thick.
-  vec3 lo = mix(vec3(0.0), vec3(-0.5), lessThan(avr_dimensions, vec3(1.5)));
-  vec3 hi = max(avr_dimensions - 1.0, vec3(0.5));
-  float t1 = dot(g_rayTermination - origin, texPerLength) / lengthSquared;
-  t0 = max(t0, 0.0);
+  vec2 device = 2.0 * (gl_FragCoord.xy - in_windowLowerLeftCorner) * in_inverseWindowSize - 1.0;
+  ray.IndexOrigin = avr_pixelPoint + device.x * avr_pixelPointX + device.y * avr_pixelPointY;
+  ray.IndexDirection = normalize(avr_pixelDirection + device.x * avr_pixelDirectionX +
+    device.y * avr_pixelDirectionY) / avr_spacing;
+  // VTK's texture coordinates: texel i is centred at (i + 0.5) / N.
+  float lengthSquared = dot(ray.IndexDirection, ray.IndexDirection);
+  float t0 = dot((g_rayOrigin - g_rayJitter) * avr_dimensions - 0.5 - ray.IndexOrigin,
+    ray.IndexDirection) / lengthSquared;
+  float t1 = dot(g_rayTermination * avr_dimensions - 0.5 - ray.IndexOrigin, ray.IndexDirection) /
+    lengthSquared;
   float towards = dot(avr_nearNormal, ray.IndexDirection);
   float tNear = -AVR_INFINITY;
   if (towards > 0.0)
   {
     tNear = (avr_nearOffsets.x - dot(avr_nearNormal, ray.IndexOrigin)) / towards;
   }
-  if (avr_nearCapped != 0 && t0 * towards <= avr_nearOffsets.z)
+  if (avr_nearCapped != 0)
   {
-    t0 = tNear; // else a clipping plane starts it beyond the cap
+    // A camera inside the volume: VTK's cap, grown by avrProxyVertex over the whole image,
+    // draws every ray, from the near plane as the CPU path's; the faces beyond it draw none.
+    vec4 fragment = ip_inverseTextureDataAdjusted * vec4(avrPixelPoint(gl_FragCoord.z), 1.0);
+    if (abs(dot(avr_nearNormal, fragment.xyz * avr_dimensions - 0.5) - avr_nearOffsets.y) >
+      avr_nearOffsets.z)
+    {
+      return false;
+    }
+    float tCap = (avr_nearOffsets.y - dot(avr_nearNormal, ray.IndexOrigin)) / towards;
+    if ((t0 - tCap) * towards <= avr_nearOffsets.z)
+    {
+      t0 = tNear; // else a clipping plane starts it beyond the cap
+    }
   }
+  t0 = max(t0, tNear);
+  // The grid's box; an axis with one point is a slab one spacing thick.
+  vec3 lo = mix(vec3(0.0), vec3(-0.5), lessThan(avr_dimensions, vec3(1.5)));
+  vec3 hi = max(avr_dimensions - 1.0, vec3(0.5));
   bool hit = avrClipToBox(lo, hi, ray, t0, t1);
-  // The ray from where it enters the box (clamped to it against rounding), not from the proxy
-  // outside it: the skip over empty blocks starts in a block (from the proxy moved out by a
-  // thousandth, each of the 269 rays of the 0.5 mm head that see nothing took 12 evaluations).
+  // The ray from where it enters the box (clamped to it against rounding), where the skip over
+  // empty blocks starts in a block (from outside it, each of the 269 rays of the 0.5 mm head
+  // that see nothing took 12 evaluations).
   ray.IndexOrigin = clamp(ray.IndexOrigin + t0 * ray.IndexDirection, lo, hi);
   tNear -= t0;
   ray.T0 = 0.0;

@@ -24,20 +24,21 @@ namespace
 constexpr double RequiredFraction = 0.999;
 const double Tolerances[3] = { 0.01, 0.005, 0.001 };
 // GPU and CPU integrate the same algorithm, the GPU in float: their mean cost per ray differs
-// by round-off decisions only (measured: under 3% on these scenes at these tolerances).
-constexpr double CostRatioBound = 1.05;
+// by round-off decisions only (measured: under 1% on these scenes at these tolerances; 4% on
+// the head's thin band at epsilon = 0.001 while the GPU's floor held its round-off margin).
+constexpr double CostRatioBound = 1.02;
 // The same midpoint sum on both paths (measured: 6e-5 at most, on the spike).
 constexpr double MidpointFloorBound = 1e-4;
-// The paper control on both paths, on the rays that take the same steps (measured: 1.6e-4 at
-// most, on the spike), and how many do (measured: all but 0.2% on the band, where float turns a
-// step's acceptance on two rays, which then differ by 2.7e-3, as the control's errors do).
+// The paper control on both paths, on the rays that take the same steps (measured: 1.5e-4 at
+// most, on the head's thin band), and how many do (measured: all but 0.1% there, where float
+// turns a step's acceptance, and the images differ by up to 1e-2, as the control's errors do).
 constexpr double PaperFloorBound = 2e-4;
 constexpr double PaperSameSteps = 0.99;
 // How far the CPU path's camera is moved to show how many of its own steps float-sized
 // changes of a ray decide otherwise: about what float resolves of a position 100 voxels from
 // the origin (100 x 2^-24 = 6e-6 voxels), which the GL path's rays differ from the CPU's by.
-// Measured on these scenes: the CPU against itself moved so takes the same steps on 74-100%
-// of the pixels, the GL path against the CPU on 53-99%.
+// Measured on these scenes: the CPU against itself moved so takes the same steps on 54-100%
+// of the pixels, the GL path against the CPU on 49-99%.
 constexpr double ParityShift = 1e-5;
 
 // The CPU path with the mapper's settings; with the camera moved sideways by \p shift voxels
@@ -190,6 +191,7 @@ int TestAdaptiveVolumeMapperAgreement(int, char*[])
   if (vtkSmartPointer<vtkImageData> head = avrtest::Head())
   {
     failures += Check("MRI head (ch2)", head, "MRIHead", 48, true);
+    failures += Check("MRI head (ch2)", head, "MRIHeadBand", 48, true);
   }
   failures += Check("Marschner-Lobb 64^3", ml, "MarschnerLobbSpike", 48, true);
   failures += Check("Marschner-Lobb 64^3", ml, "OpaqueBand", 48, true);

@@ -52,7 +52,7 @@ HEAD_PIXELS = 48
 # What the mapper's GLSL puts at each of VTK's tags: found in the composed shader when the tag
 # is still there.
 # VTK's own names the GLSL reads (Rendering/Shaders): a VTK that renames one fails to compile it.
-VTK_IDENTIFIERS = ("g_dirStep", "g_exit", "g_fragColor", "g_rayJitter", "g_rayOrigin",
+VTK_IDENTIFIERS = ("g_exit", "g_fragColor", "g_rayJitter", "g_rayOrigin",
                    "g_rayTermination", "in_sampleDistance", "in_volume", "in_volume_scale",
                    "in_volume_bias", "computeColor", "computeOpacity", "in_inverseWindowSize",
                    "in_windowLowerLeftCorner", "in_inverseProjectionMatrix",
