@@ -188,8 +188,8 @@ ShaderProxy MakeShaderProxy(const ShaderTables& tables, const ShaderView& view);
 /// through the box's centre (the near plane where the centre is not beyond it), and its
 /// direction, Direction + x DirectionX + y DirectionY in data coordinates. Computed in double,
 /// so that float rounds each ray once: VTK's ray set-up, interpolated over the box's faces, is
-/// off by some 1e-4 voxels, which moved the exact integral of a ray grazing a head's thin band
-/// by 1.4e-3 (the exact integrals of rays 2e-5 voxels apart differ there by 3e-4).
+/// off by some 1e-4 voxels, which put a GL ray grazing a head's thin band 1.4e-3 off the CPU
+/// path's (the exact integrals of rays 2e-5 voxels apart differ there by 3e-4).
 struct ShaderPixelRays
 {
   glm::dvec3 Point{ 0.0 }, PointX{ 0.0 }, PointY{ 0.0 };
