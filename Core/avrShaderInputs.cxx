@@ -398,10 +398,14 @@ ShaderPixelRays MakeShaderPixelRays(const ShaderTables& t, const ShaderView& vie
     depth = c.z / c.w;
   }
   // Both are affine in (x, y): a plane of constant device depth is one of constant eye depth.
-  auto pointAt = [&](
-                   double x, double y) { return (unproject(x, y, depth) - t.Origin) / t.Spacing; };
-  auto directionAt = [&](
-                       double x, double y) { return unproject(x, y, 1.0) - unproject(x, y, -1.0); };
+  auto pointAt = [&](double x, double y) {
+    const glm::dvec3 data = unproject(x, y, depth);
+    return (data - t.Origin) / t.Spacing;
+  };
+  auto directionAt = [&](double x, double y) {
+    const glm::dvec3 towards = unproject(x, y, 1.0);
+    return towards - unproject(x, y, -1.0);
+  };
   ShaderPixelRays rays;
   rays.Point = pointAt(0.0, 0.0);
   rays.PointX = pointAt(1.0, 0.0) - rays.Point;

@@ -48,9 +48,6 @@ uniform vec3 avr_dimensions;   // points per axis
 // 1.5e-5 for 16 bits), avr::ShaderTexelUnit.
 uniform vec2 avr_texelMap;
 uniform float avr_unitDistance; // the scalar opacity unit distance u, a dataset length
-// The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x
-// on it, .y on the cap VTK clips the box at where the plane cuts the box (avr_nearCapped),
-// whose fragments lie within .z of it (avr::ShaderProxy).
 // The pixel's ray, affine in its device coordinates (x, y) (avr::ShaderPixelRays): a point,
 // avr_pixelPoint + x avr_pixelPointX + y avr_pixelPointY in index coordinates, and the
 // direction, likewise, in data coordinates; avr_spacing takes data to index lengths.
@@ -61,6 +58,9 @@ uniform vec3 avr_pixelDirection;
 uniform vec3 avr_pixelDirectionX;
 uniform vec3 avr_pixelDirectionY;
 uniform vec3 avr_spacing;
+// The camera's near plane in index coordinates g: dot(avr_nearNormal, g) is avr_nearOffsets.x
+// on it, .y on the cap VTK clips the box at where the plane cuts the box (avr_nearCapped),
+// whose fragments lie within .z of it (avr::ShaderProxy).
 uniform vec3 avr_nearNormal;
 uniform vec3 avr_nearOffsets;
 uniform int avr_nearCapped;
