@@ -24,7 +24,7 @@ namespace
 constexpr double RequiredFraction = 0.999;
 const double Tolerances[3] = { 0.01, 0.005, 0.001 };
 // GPU and CPU integrate the same algorithm, the GPU in float: their mean cost per ray differs
-// by round-off decisions only (measured: under 1% on these scenes at these tolerances; 4% on
+// by round-off decisions only (measured: under 1% on these scenes at these tolerances; 3.3% on
 // the head's thin band at epsilon = 0.001 while the GPU's floor held its round-off margin).
 constexpr double CostRatioBound = 1.02;
 // The same midpoint sum on both paths (measured: 6e-5 at most, on the spike).
