@@ -16,16 +16,21 @@ avr_packages=(cmake ninja-build g++ libvtk9-dev python3-vtk9 libglm-dev python3-
   xvfb xauth libgl1-mesa-dri mricron-data libosmesa6 python3-venv clang-format)
 avr_sudo=""
 [ "$(id -u)" = 0 ] || avr_sudo=sudo
-# Installs the Debian packages named that are not installed yet (ParaView/setup.sh calls it too).
+# Installs the Debian packages named that are not installed yet, passing apt-get the options
+# that come first (ParaView/setup.sh calls it too).
 avr_install() {
-  local missing=() p
+  local options=() missing=() p
+  while [[ ${1-} == -* ]]; do
+    options+=("$1")
+    shift
+  done
   for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if ((${#missing[@]})); then
     echo "-- installing: ${missing[*]}"
     $avr_sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $avr_sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+    DEBIAN_FRONTEND=noninteractive $avr_sudo apt-get install -y -qq "${options[@]}" "${missing[@]}" >/dev/null
   fi
 }
 avr_install "${avr_packages[@]}"

@@ -16,7 +16,10 @@
 # (the command that runs the unpacked pvpython) and avr_pv_plugin (the plugin library).
 set -euo pipefail
 
-avr_install paraview paraview-dev mpi-default-bin
+# Without paraview's recommendations: it recommends python3-paraview, whose install removes
+# python3-vtk9 and libvtk9-dev (measured on a fresh Debian 12 machine: the test command then
+# broke its own VTK, and Debian's Python crashed in the plugin's reference step).
+avr_install --no-install-recommends paraview paraview-dev mpi-default-bin
 avr_pv_version=$(dpkg-query -W -f='${Version}' paraview)
 avr_pv_series=$(dpkg-query -W -f='${Version}' paraview | sed -E 's/^([0-9]+\.[0-9]+).*/\1/')
 avr_pv_cache=${AVR_PARAVIEW_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/adaptivevolume/paraview-$avr_pv_version}
