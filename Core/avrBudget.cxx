@@ -542,9 +542,13 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
   // square of the step.
   const double floorStep = settings.MinStep / AVR_BELOW_MIN_STEP *
     std::min(1.0, std::sqrt(settings.Tolerance / AVR_FLOOR_TOLERANCE));
+  // The last sample's piece is the next one's hint: most samples lie in their neighbour's.
+  int lastPiece = -1;
   auto sample = [&](double x) {
     ++result.Evaluations;
-    return transfer.At(scene.Field->Sample(ray.IndexAt(x)));
+    const TransferFunction::Point p = transfer.At(scene.Field->Sample(ray.IndexAt(x)), lastPiece);
+    lastPiece = p.Piece;
+    return p;
   };
 
   // Samples at most AVR_SAMPLE_CELLS cells apart along the axis the ray crosses fastest: the

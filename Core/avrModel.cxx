@@ -541,9 +541,11 @@ void TransferFunction::BuildPieces()
   }
   // The sparse table of MaxTau over runs of 2^k pieces.
   this->MaxTauTable.assign(1, std::vector<double>());
+  this->Starts.clear();
   for (const Piece& p : this->Pieces)
   {
     this->MaxTauTable[0].push_back(p.MaxTau);
+    this->Starts.push_back(p.X);
   }
   for (size_t run = 2; run <= this->Pieces.size(); run *= 2)
   {
@@ -561,29 +563,19 @@ void TransferFunction::BuildPieces()
 int TransferFunction::PieceOf(double s) const
 {
   // The last piece whose start is <= s; the first piece reaches to -infinity.
-  auto after = std::upper_bound(this->Pieces.begin() + 1, this->Pieces.end(), s,
-    [](double v, const Piece& piece) { return v < piece.X; });
-  return static_cast<int>(after - this->Pieces.begin()) - 1;
+  auto after = std::upper_bound(this->Starts.begin() + 1, this->Starts.end(), s);
+  return static_cast<int>(after - this->Starts.begin()) - 1;
 }
 
 //------------------------------------------------------------------------------
-int TransferFunction::PieceOf(double s, int hint) const
-{
-  const int count = static_cast<int>(this->Pieces.size());
-  const bool holds = hint >= 0 && (hint == 0 || this->Pieces[hint].X <= s) &&
-    (hint + 1 == count || s < this->Pieces[hint + 1].X);
-  return holds ? hint : this->PieceOf(s);
-}
-
-//------------------------------------------------------------------------------
-TransferFunction::Point TransferFunction::At(double s) const
+TransferFunction::Point TransferFunction::At(double s, int hint) const
 {
   Point p{ s, 0.0, glm::dvec3(0.0), -1, 0.0, 0.0, glm::dvec3(0.0) };
   if (std::isnan(s))
   {
     return p; // non-finite data is transparent
   }
-  p.Piece = this->PieceOf(s);
+  p.Piece = this->PieceOf(s, hint);
   const Piece& piece = this->Pieces[p.Piece];
   p.Offset = s - piece.X;
   p.Color = piece.Color + piece.ColorSlope * p.Offset;

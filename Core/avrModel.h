@@ -243,11 +243,19 @@ public:
     double TauIntegral;
     glm::dvec3 EmissionIntegral;
   };
-  Point At(double s) const;
+  /// \p hint as PieceOf's.
+  Point At(double s, int hint = -1) const;
 
-  /// The index of the piece s lies in; \p hint, if it is that piece, saves the search.
+  /// The index of the piece s lies in; \p hint, if it is that piece, saves the search (inline:
+  /// the guard asks a few times per pair of samples, mostly of the samples' own pieces).
   int PieceOf(double s) const;
-  int PieceOf(double s, int hint) const;
+  int PieceOf(double s, int hint) const
+  {
+    const int count = static_cast<int>(this->Starts.size());
+    const bool holds = hint >= 0 && (hint == 0 || this->Starts[hint] <= s) &&
+      (hint + 1 == count || s < this->Starts[hint + 1]);
+    return holds ? hint : this->PieceOf(s);
+  }
 
   /// The means of tau and of C tau over the scalars from p to q: what a segment of a ray along
   /// which s runs linearly from p to q absorbs and emits per unit length.
@@ -275,6 +283,7 @@ private:
   double UnitDistance = 1.0;
   std::vector<double> Breakpoints;
   std::vector<Piece> Pieces;
+  std::vector<double> Starts; // the pieces' X, searched without the rest of them
   std::vector<std::vector<double>> MaxTauTable;
   std::string Warning;
 };
