@@ -539,7 +539,7 @@ void TransferFunction::BuildPieces()
     }
     this->Pieces.push_back(p);
   }
-  // The sparse table of MaxTau over runs of 2^k pieces.
+  // The pieces' starts, for PieceOf, and the sparse table of MaxTau over runs of 2^k pieces.
   this->MaxTauTable.assign(1, std::vector<double>());
   this->Starts.clear();
   for (const Piece& p : this->Pieces)
