@@ -31,6 +31,76 @@ void DataBox(const ShaderTables& t, glm::dvec3& low, glm::dvec3& high)
     high[k] = t.Origin[k] + std::max(a * t.Spacing[k], b * t.Spacing[k]);
   }
 }
+
+// The last piece whose start is <= s, the first reaching to -infinity, as the shader finds it
+// among the starts in float.
+int PieceOfStart(const std::vector<float>& starts, double s)
+{
+  return std::max(0,
+    static_cast<int>(std::upper_bound(starts.begin() + 1, starts.end(), s,
+                       [](double v, float x) { return v < x; }) -
+      starts.begin()) -
+      1);
+}
+
+// The bins of the shader's piece search (ShaderPieceBinsPerPiece), over [0, 1] and the
+// pieces' starts: per bin its first piece and the start its search's first halving compares
+// with in \p bins; their count, map, the search's halvings and the texture's rows in \p t.
+void MakePieceBins(const std::vector<float>& starts, ShaderTables& t, std::vector<float>& bins)
+{
+  const int binsPerRow = 2 * ShaderPieceTexels;
+  const int count = static_cast<int>(starts.size());
+  const double low = count > 1 ? std::min(0.0, double(starts[1])) : 0.0;
+  const double high = count > 1 ? std::max(1.0, double(starts.back())) : 1.0;
+  // The shader's bin of s, s * scale + bias in float, may be a bin off within a few units in
+  // the last place of the span's largest scalar of an edge: each bin is built for its
+  // scalars widened by that much.
+  const double slack =
+    8.0 * std::numeric_limits<float>::epsilon() * std::max(std::fabs(low), std::fabs(high));
+  int binRows = std::min(
+    ShaderMaxPieces, std::max(1, (ShaderPieceBinsPerPiece * count + binsPerRow - 1) / binsPerRow));
+  std::vector<int> firsts;
+  int widest = 0; // the most pieces past a bin's first that its scalars reach
+  for (int before = std::numeric_limits<int>::max();; before = widest)
+  {
+    t.PieceBins = binRows * binsPerRow;
+    const double width = (high - low) / t.PieceBins;
+    firsts.assign(static_cast<size_t>(t.PieceBins), 0);
+    widest = 0;
+    for (int b = 0; b < t.PieceBins; ++b)
+    {
+      const double from =
+        b == 0 ? -std::numeric_limits<double>::infinity() : low + b * width - slack;
+      const double to = b + 1 == t.PieceBins ? std::numeric_limits<double>::infinity()
+                                             : low + (b + 1) * width + slack;
+      firsts[static_cast<size_t>(b)] = PieceOfStart(starts, from);
+      widest = std::max(widest, PieceOfStart(starts, to) - firsts[static_cast<size_t>(b)]);
+    }
+    t.PieceBinMap[0] = static_cast<float>(1.0 / width);
+    t.PieceBinMap[1] = static_cast<float>(-low / width);
+    if (widest <= 1 || widest >= before || 2 * binRows > ShaderMaxPieces)
+    {
+      break;
+    }
+    binRows *= 2;
+  }
+  t.PieceSearchSteps = 0;
+  while ((1 << t.PieceSearchSteps) <= widest && t.PieceSearchSteps < ShaderMaxPieceSearchSteps)
+  {
+    ++t.PieceSearchSteps;
+  }
+  const int half = (1 << t.PieceSearchSteps) / 2;
+  bins.clear();
+  for (int first : firsts)
+  {
+    const int next = first + half;
+    bins.push_back(static_cast<float>(first));
+    bins.push_back(half > 0 && next < count ? starts[static_cast<size_t>(next)] : NoPiece);
+  }
+  // A search from the last pieces may read up to 2^steps - 1 rows past them.
+  t.PieceRows = std::max(count, 1) + (1 << t.PieceSearchSteps) - 1;
+  t.TransferRows = t.PieceRows + binRows;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -38,6 +108,7 @@ std::string ShaderDefines(const ShaderSwitches& s)
 {
   std::ostringstream defines;
   defines << "\n#define AVR_PIECE_SEARCH_STEPS " << s.PieceSearchSteps << "\n"
+          << "#define AVR_PIECE_TEXELS " << ShaderPieceTexels << "\n"
           << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
           << "#define AVR_NEAREST " << (s.Nearest ? 1 : 0) << "\n"
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
@@ -165,12 +236,14 @@ ShaderTables MakeShaderTables(
   const std::vector<TransferFunction::Piece>& pieces = transfer.GetPieces();
   const std::vector<std::vector<double>>& maxTau = transfer.GetMaxTauTable();
   t.PieceCount = static_cast<int>(pieces.size());
-  while ((1 << t.PieceSearchSteps) < t.PieceCount && t.PieceSearchSteps < ShaderMaxPieceSearchSteps)
-  {
-    ++t.PieceSearchSteps;
-  }
-  const size_t rows = size_t(1) << t.PieceSearchSteps;
-  t.Transfer.assign(rows * ShaderPieceTexels * 4, 0.0f);
+  std::vector<float> starts(pieces.size());
+  std::transform(pieces.begin(), pieces.end(), starts.begin(),
+    [&toTable](const TransferFunction::Piece& p) { return toTable(p.X); });
+  std::vector<float> bins;
+  MakePieceBins(starts, t, bins);
+  const size_t rows = static_cast<size_t>(t.PieceRows);
+  t.Transfer.assign(static_cast<size_t>(t.TransferRows) * ShaderPieceTexels * 4, 0.0f);
+  std::copy(bins.begin(), bins.end(), t.Transfer.begin() + rows * ShaderPieceTexels * 4);
   for (size_t k = 0; k < rows; ++k)
   {
     float* row = &t.Transfer[k * ShaderPieceTexels * 4];
@@ -472,6 +545,8 @@ std::vector<ShaderUniform> ShaderUniforms(
     f("avr_blockCount", v3(glm::dvec3(t.BlockCount))),
     ShaderUniform{ "avr_blocks", true, { static_cast<float>(blockUnit) } },
     ShaderUniform{ "avr_transfer", true, { static_cast<float>(transferUnit) } },
+    f("avr_pieceBins", { t.PieceBinMap[0], t.PieceBinMap[1], float(t.PieceBins - 1) }),
+    ShaderUniform{ "avr_binRow", true, { static_cast<float>(t.PieceRows) } },
   };
 }
 

@@ -23,6 +23,14 @@ constexpr int ShaderMaxPieceSearchSteps = 12;
 constexpr int ShaderMaxPieces = 1 << ShaderMaxPieceSearchSteps;
 /// Texels per piece in the transfer texture (the layout avrModel.glsl describes).
 constexpr int ShaderPieceTexels = 9;
+/// The shader finds a scalar's piece from the first piece of its bin, one of PieceBins equal
+/// bins of the data range and the pieces' starts (a row of the transfer texture holds 2
+/// ShaderPieceTexels of them), searching on only as far as a bin's pieces reach, its first
+/// halving against a start the bin holds: a colour map's evenly spaced nodes take one texel
+/// read, where a search over all pieces takes log2 of their count. The bins start at this
+/// many per piece and double, to at most ShaderMaxPieces rows of them, while a bin holds more
+/// than two pieces and doubling makes that fewer.
+constexpr int ShaderPieceBinsPerPiece = 4;
 
 /// The smallest tolerance the GLSL integrator keeps in float: a smaller one is raised to it.
 /// Measured: at 3e-4 the GL path keeps epsilon on every ray of Marschner-Lobb, the spike and
@@ -97,7 +105,7 @@ struct ShaderSwitches
   bool ExactInterpolation = true;
   bool EvaluationOutput = false;
   bool WholeBounds = false; // the field is a brick of a larger dataset (Volume::SetWholeBounds)
-  int PieceSearchSteps = 1; // ShaderTables::PieceSearchSteps
+  int PieceSearchSteps = 0; // ShaderTables::PieceSearchSteps
   bool SharpKnots = false;  // ShaderTables::SharpKnots > 0: the guard reads the blocks
   bool OnsetKnots = false;  // ShaderTables::OnsetKnots > 0: the guard looks past onset knots
   bool ColorKnots = false;  // ShaderTables::ColorKnots > 0: the guard looks past colour knots
@@ -120,10 +128,18 @@ struct ShaderTables
   glm::ivec3 Dimensions{ 0 }; // points per axis
   glm::ivec3 BlockCount{ 0 };
   std::vector<float> Blocks; // per block: min, max, slope bound, kind (AVR_BLOCK_*)
-  /// Per piece ShaderPieceTexels RGBA texels; rows padded to 2^PieceSearchSteps.
+  /// Per piece ShaderPieceTexels RGBA texels, PieceRows rows (the pieces, then rows of X =
+  /// 1e30 that a search may read past the last), then per bin its first piece and the start
+  /// of the piece 2^(PieceSearchSteps - 1) on, 2 * ShaderPieceTexels bins a row: TransferRows
+  /// rows in all.
   std::vector<float> Transfer;
   int PieceCount = 0; // more than ShaderMaxPieces: the shader cannot take them
-  int PieceSearchSteps = 1;
+  int PieceRows = 0;
+  int TransferRows = 0;
+  int PieceBins = 1;
+  float PieceBinMap[2] = { 1.0f, 0.0f }; // a scalar's bin: int(s * map[0] + map[1])
+  /// The binary search from a bin's first piece: 2^PieceSearchSteps - 1 pieces on at most.
+  int PieceSearchSteps = 0;
   int SharpKnots = 0;
   int OnsetKnots = 0;
   int ColorKnots = 0;

@@ -193,7 +193,7 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
                   << " min-max block texture.");
     return false;
   }
-  const int rows = 1 << in.Tables.PieceSearchSteps;
+  const int rows = in.Tables.TransferRows;
   if (!in.Transfer->Create2DFromRaw(
         avr::ShaderPieceTexels, rows, 4, VTK_FLOAT, in.Tables.Transfer.data()))
   {

@@ -4,7 +4,7 @@
 // own accuracy, and the hard cases along single rays.
 //
 //   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases | hostile |
-//                          pixel-rays
+//                          pixel-rays | piece-bins
 #include "avrConstants.h"
 #include "avrIntegrator.h"
 #include "avrMarschnerLobb.h"
@@ -12,6 +12,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -712,6 +713,100 @@ void PixelRays()
       bound);
   }
 }
+//------------------------------------------------------------------------------
+// The shader's piece search (avrPieceOf: the first piece of the scalar's bin, then
+// PieceSearchSteps halvings, the first against the start the bin holds, the others against the
+// texture's starts, in float) finds the piece PieceOf finds, for scalars all over the table's
+// range, at every start and a unit in the last place either side of it and of every bin edge;
+// evenly spaced nodes take one halving at most, and nodes a float's unit apart the search
+// they need.
+void PieceBins()
+{
+  const double range[2] = { 100.0, 300.0 };
+  const Volume v = MakeVolume(
+    glm::ivec3(4), glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x; });
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  struct Case
+  {
+    const char* Name;
+    std::vector<double> Xs; // the opacity's nodes, table coordinates
+    int MostSteps;
+  };
+  std::vector<Case> cases;
+  auto even = [](int n) {
+    std::vector<double> x;
+    for (int i = 0; i < n; ++i)
+      x.push_back(double(i) / (n - 1));
+    return x;
+  };
+  cases.push_back({ "3 nodes", even(3), 1 });
+  cases.push_back({ "1,024 evenly spaced nodes", even(1024), 1 });
+  std::vector<double> beyond = even(64);
+  beyond.insert(beyond.begin(), { -0.5, -0.2 });
+  beyond.insert(beyond.end(), { 1.3, 2.0 });
+  cases.push_back({ "64 nodes and four beyond the data range", beyond, 1 });
+  std::vector<double> clustered = { 0.0, 0.4, 1.0 };
+  for (int i = 1; i < 32; ++i)
+    clustered.push_back(0.4 + i * 1e-7); // a unit in the last place of float apart, or less
+  std::sort(clustered.begin(), clustered.end());
+  // No bin parts them: the search reaches over their 33 pieces, 2^6 - 1 at most.
+  cases.push_back({ "31 nodes within 3e-6 of 0.4", clustered, 6 });
+  std::vector<double> scattered;
+  for (int i = 0; i < 500; ++i)
+    scattered.push_back(uniform(random) * uniform(random));
+  std::sort(scattered.begin(), scattered.end());
+  cases.push_back({ "500 random nodes, crowded towards 0", scattered, 3 }); // measured: 3
+  for (const Case& c : cases)
+  {
+    std::vector<std::pair<double, double>> opacity;
+    for (size_t i = 0; i < c.Xs.size(); ++i)
+      opacity.push_back({ range[0] + c.Xs[i] * (range[1] - range[0]), 0.3 * (i % 2) });
+    const TransferFunction t = MakeTransfer(opacity, { { range[0], glm::dvec3(1.0) } });
+    SceneIndex index;
+    index.Build(v, t);
+    const ShaderTables tables = MakeShaderTables(Scene{ &v, &t, &index }, range, 1.0, false);
+    const int texel = 4 * ShaderPieceTexels;
+    auto start = [&](int piece) { return tables.Transfer[size_t(piece) * texel]; };
+    const float* bins = &tables.Transfer[size_t(tables.PieceRows) * texel];
+    auto shaderPiece = [&](float s) {
+      const float bin = std::min(std::max(s * tables.PieceBinMap[0] + tables.PieceBinMap[1], 0.0f),
+        float(tables.PieceBins) - 1.0f);
+      const int half = (1 << tables.PieceSearchSteps) / 2;
+      int piece = int(bins[2 * int(bin)]);
+      piece += half > 0 && bins[2 * int(bin) + 1] <= s ? half : 0;
+      for (int step = half / 2; step > 0; step /= 2)
+        piece = start(piece + step) <= s ? piece + step : piece;
+      return piece;
+    };
+    std::vector<float> scalars;
+    for (int i = 0; i < 20000; ++i)
+      scalars.push_back(float(-0.6 + 2.8 * uniform(random)));
+    for (int p = 1; p < tables.PieceCount; ++p)
+      for (float x :
+        { start(p), std::nextafter(start(p), -1e30f), std::nextafter(start(p), 1e30f) })
+        scalars.push_back(x);
+    for (int b = 1; b < tables.PieceBins; ++b)
+    {
+      const float edge = (float(b) - tables.PieceBinMap[1]) / tables.PieceBinMap[0];
+      for (float x : { edge, std::nextafter(edge, -1.0f), std::nextafter(edge, 2.0f) })
+        scalars.push_back(x);
+    }
+    int wrong = 0;
+    for (float x : scalars)
+    {
+      // PieceOf in table coordinates, against the float starts the shader compares.
+      int truth = 0;
+      while (truth + 1 < tables.PieceCount && start(truth + 1) <= x)
+        ++truth;
+      wrong += shaderPiece(x) == truth ? 0 : 1;
+    }
+    const std::string name(c.Name);
+    Check(wrong == 0, (name + ": scalars whose piece the bins miss").c_str(), wrong, 0);
+    Check(tables.PieceSearchSteps <= c.MostSteps, (name + ": halvings after the bin").c_str(),
+      tables.PieceSearchSteps, c.MostSteps);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -729,10 +824,13 @@ int main(int argc, char* argv[])
     Hostile();
   else if (which == "pixel-rays")
     PixelRays();
+  else if (which == "piece-bins")
+    PieceBins();
   else
   {
     std::fprintf(stderr,
-      "usage: %s closed-forms|convergence|reference|hard-cases|hostile|pixel-rays\n", argv[0]);
+      "usage: %s closed-forms|convergence|reference|hard-cases|hostile|pixel-rays|piece-bins\n",
+      argv[0]);
     return 2;
   }
   std::printf("%d failed\n", Failures);

@@ -462,7 +462,7 @@ PYBIND11_MODULE(_core, m)
       })
     .def_property_readonly("transfer",
       [](const ShaderScene& s) {
-        const int rows = 1 << s.Tables.PieceSearchSteps;
+        const int rows = s.Tables.TransferRows;
         py::array_t<float> out({ rows, avr::ShaderPieceTexels, 4 });
         std::copy(s.Tables.Transfer.begin(), s.Tables.Transfer.end(), out.mutable_data());
         return out;

@@ -4,11 +4,12 @@
 // Pasted by vtkAdaptiveVolumeMapper into VTK's ray-cast fragment shader after VTK's own
 // declarations (the in_* uniforms), with avrConstants.h and the mapper's own defines before it:
 // the method switches, AVR_PIECE_SEARCH_STEPS (the binary search over the transfer-function
-// pieces: their texture holds 2^steps rows), AVR_NO_SLOPE_BOUND (a block slope that bounds
-// nothing: nearest reconstruction jumps), AVR_SHARP_KNOTS (whether the transfer functions
-// have sharp knots, for which alone the guard reads the blocks), AVR_ONSET_KNOTS and
-// AVR_COLOR_KNOTS (whether they have onset or colour knots within the data's range, past
-// which alone it looks); without any of the three the guard has nothing to look for.
+// pieces from the first of a bin), AVR_PIECE_TEXELS (a piece's texels), AVR_NO_SLOPE_BOUND (a
+// block slope that bounds nothing: nearest reconstruction jumps), AVR_SHARP_KNOTS (whether the
+// transfer functions have sharp knots, for which alone the guard reads the blocks),
+// AVR_ONSET_KNOTS and AVR_COLOR_KNOTS (whether they have onset or colour knots within the
+// data's range, past which alone it looks); without any of the three the guard has nothing to
+// look for.
 //
 // Scalars here are VTK's table coordinates (the texture value after in_volume_scale/bias:
 // 0 and 1 are the ends of the data range); lengths are dataset lengths, as the CPU path's world
@@ -77,7 +78,13 @@ uniform vec3 avr_blockCount;
 //   0: X, Alpha, Slope, Tau        1: Color, TauBefore      2: ColorSlope, EndTau
 //   3: EmissionBefore, MaxTau      4: sharp, onset and colour knots through the piece (SceneIndex)
 //   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
+// From row avr_binRow on, per bin of the equal bins of [0, 1] and the pieces' starts, its
+// first piece and the start of the piece 2^(AVR_PIECE_SEARCH_STEPS - 1) on, two bins a texel,
+// AVR_PIECE_TEXELS texels a row (avr::ShaderPieceBinsPerPiece). The bin of s is
+// s * avr_pieceBins.x + avr_pieceBins.y, clamped to [0, avr_pieceBins.z].
 uniform sampler2D avr_transfer;
+uniform vec3 avr_pieceBins;
+uniform int avr_binRow;
 
 // A ray clipped to the volume and to the depth buffer, in index coordinates (point i at i).
 struct avrRay
@@ -263,48 +270,65 @@ int avrSearchStep(int piece, int step, float s)
   return avrPieceTexel(piece + step, 0).x <= s ? piece + step : piece;
 }
 
-// The last piece whose start is <= s; the first piece reaches to -infinity. A binary search
-// over the 2^AVR_PIECE_SEARCH_STEPS rows, written out (up to 4096 pieces). The C++ passes the
-// pieces of nearby samples as hints that save its searches; here there is none, for lanes of
-// a SIMD group run both sides of a choice (llvmpipe runs all of them) and a hint that holds
-// would save nothing.
+// The bin of s: its first piece, and the start of the piece its search's first halving
+// compares with.
+vec2 avrBin(float s)
+{
+  int bin = int(clamp(s * avr_pieceBins.x + avr_pieceBins.y, 0.0, avr_pieceBins.z));
+  int texel = bin / 2;
+  vec4 pair = texelFetch(avr_transfer,
+    ivec2(texel % AVR_PIECE_TEXELS, avr_binRow + texel / AVR_PIECE_TEXELS), 0);
+  return bin == 2 * texel ? pair.xy : pair.zw;
+}
+
+// The last piece whose start is <= s; the first piece reaches to -infinity. From the first
+// piece of the bin of s, a binary search over the 2^AVR_PIECE_SEARCH_STEPS - 1 pieces on that
+// reach the bin's last, written out, its first halving against the start the bin holds (one
+// texel read in all where each bin's scalars reach two pieces at most: evenly spaced nodes).
+// The C++ passes the pieces of nearby samples as hints that save its searches; here there is
+// none, for lanes of a SIMD group run both sides of a choice (llvmpipe runs all of them) and a
+// hint that holds would save nothing.
 int avrPieceOf(float s)
 {
-  int piece = 0;
-#if AVR_PIECE_SEARCH_STEPS > 11
-  piece = avrSearchStep(piece, 2048, s);
+  vec2 bin = avrBin(s);
+  int piece = int(bin.x);
+#if AVR_PIECE_SEARCH_STEPS > 0
+  piece += bin.y <= s ? (1 << (AVR_PIECE_SEARCH_STEPS - 1)) : 0;
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 10
+#if AVR_PIECE_SEARCH_STEPS > 11
   piece = avrSearchStep(piece, 1024, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 9
+#if AVR_PIECE_SEARCH_STEPS > 10
   piece = avrSearchStep(piece, 512, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 8
+#if AVR_PIECE_SEARCH_STEPS > 9
   piece = avrSearchStep(piece, 256, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 7
+#if AVR_PIECE_SEARCH_STEPS > 8
   piece = avrSearchStep(piece, 128, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 6
+#if AVR_PIECE_SEARCH_STEPS > 7
   piece = avrSearchStep(piece, 64, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 5
+#if AVR_PIECE_SEARCH_STEPS > 6
   piece = avrSearchStep(piece, 32, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 4
+#if AVR_PIECE_SEARCH_STEPS > 5
   piece = avrSearchStep(piece, 16, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 3
+#if AVR_PIECE_SEARCH_STEPS > 4
   piece = avrSearchStep(piece, 8, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 2
+#if AVR_PIECE_SEARCH_STEPS > 3
   piece = avrSearchStep(piece, 4, s);
 #endif
-#if AVR_PIECE_SEARCH_STEPS > 1
+#if AVR_PIECE_SEARCH_STEPS > 2
   piece = avrSearchStep(piece, 2, s);
 #endif
-  return avrSearchStep(piece, 1, s);
+#if AVR_PIECE_SEARCH_STEPS > 1
+  piece = avrSearchStep(piece, 1, s);
+#endif
+  return piece;
 }
 
 
