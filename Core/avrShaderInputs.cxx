@@ -493,8 +493,20 @@ ShaderPixelRays MakeShaderPixelRays(const ShaderTables& t, const ShaderView& vie
 }
 
 //------------------------------------------------------------------------------
-const char* const ShaderProxyImplementation =
-  "vec3 avr_vertexPos = avrProxyVertex(in_vertexPos);\n#define in_vertexPos avr_vertexPos\n";
+std::vector<ShaderReplacement> ShaderReplacements(
+  const std::string& declarations, const std::string& custom, const std::string& proxy)
+{
+  const std::string customUniforms = "//VTK::CustomUniforms::Dec";
+  const std::string afterRayDirection = "//VTK::ComputeRayDirection::Dec";
+  const std::string compositing = "//VTK::Shading::Impl";
+  const std::string vertexCode = "//VTK::ComputeClipPos::Impl";
+  return { { false, afterRayDirection, afterRayDirection + declarations },
+    { false, compositing, "avrCastRay();\n" }, { false, customUniforms, custom },
+    { true, customUniforms, customUniforms + "\n" + proxy },
+    { true, vertexCode,
+      "vec3 avr_vertexPos = avrProxyVertex(in_vertexPos);\n#define in_vertexPos avr_vertexPos\n" +
+        vertexCode } };
+}
 
 //------------------------------------------------------------------------------
 std::vector<ShaderUniform> ShaderUniforms(

@@ -213,10 +213,24 @@ struct ShaderPixelRays
 };
 ShaderPixelRays MakeShaderPixelRays(const ShaderTables& tables, const ShaderView& view);
 
-/// What goes before VTK's vertex code (//VTK::ComputeClipPos::Impl): the box's vertex moved
-/// (avrProxyVertex), which VTK's code then reads in place of its input, to the last line that
-/// hands it to the fragment shader.
-extern const char* const ShaderProxyImplementation;
+/// A replacement of one of VTK's template tags in its fragment or vertex shader (VTK's
+/// vtkShaderProperty::Add{Fragment,Vertex}ShaderReplacement, the first only).
+struct ShaderReplacement
+{
+  bool Vertex = false;
+  std::string Tag;
+  std::string Text;
+};
+
+/// What both mappers install on the volume's shader property, and clear by the same tags: in
+/// the fragment shader the custom uniforms' declarations \p custom (ShaderCustomDeclarations),
+/// the GLSL \p declarations after computeRayDirection() (so after computeOpacity and
+/// computeColor: VTK's code for that tag stays first) and the integration in place of the
+/// per-sample compositing inside the marching loop; in the vertex shader the proxy's code
+/// \p proxy (avrProxy.glsl) after the custom uniforms, and, before VTK's vertex code, the
+/// box's vertex moved (avrProxyVertex), which VTK's code then reads in place of its input.
+std::vector<ShaderReplacement> ShaderReplacements(
+  const std::string& declarations, const std::string& custom, const std::string& proxy);
 
 /// Share of the box's extent each face moves out by (a thousandth: a sixtieth of a pixel where
 /// the box spans 16, over the rasteriser's 1/256), and no more than this share of the box's

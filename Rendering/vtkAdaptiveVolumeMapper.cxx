@@ -42,18 +42,6 @@
 
 vtkStandardNewMacro(vtkAdaptiveVolumeMapper);
 
-namespace
-{
-// VTK's template tags the GLSL goes into: the custom uniforms' declarations (VTK's less ours),
-// the declarations after computeRayDirection() (so after computeOpacity and computeColor), the
-// integration in place of the per-sample compositing inside the marching loop; in the vertex
-// shader, after the custom uniforms (VTK's), the box's vertex moved before VTK transforms it.
-const char* const CustomUniformsTag = "//VTK::CustomUniforms::Dec";
-const char* const DeclarationTag = "//VTK::ComputeRayDirection::Dec";
-const char* const ImplementationTag = "//VTK::Shading::Impl";
-const char* const VertexImplementationTag = "//VTK::ComputeClipPos::Impl";
-} // namespace
-
 struct vtkAdaptiveVolumeMapper::vtkInternals
 {
   vtkAdaptiveVolumeModel Model;
@@ -239,16 +227,18 @@ void vtkAdaptiveVolumeMapper::InstallShader(vtkVolume* vol)
   {
     this->RemoveShader(in.ShaderVolume);
   }
-  // Applied before VTK's substitutions: the declaration tag stays first so that VTK's own
-  // code for it still precedes ours; the implementation tag is replaced outright.
-  shaderProperty->AddFragmentShaderReplacement(
-    DeclarationTag, true, std::string(DeclarationTag) + declarations, false);
-  shaderProperty->AddFragmentShaderReplacement(ImplementationTag, true, "avrCastRay();\n", false);
-  shaderProperty->AddFragmentShaderReplacement(CustomUniformsTag, true, custom, false);
-  shaderProperty->AddVertexShaderReplacement(
-    CustomUniformsTag, true, std::string(CustomUniformsTag) + "\n" + avrProxyFS, false);
-  shaderProperty->AddVertexShaderReplacement(VertexImplementationTag, true,
-    std::string(avr::ShaderProxyImplementation) + VertexImplementationTag, false);
+  // Applied before VTK's substitutions.
+  for (const avr::ShaderReplacement& r : avr::ShaderReplacements(declarations, custom, avrProxyFS))
+  {
+    if (r.Vertex)
+    {
+      shaderProperty->AddVertexShaderReplacement(r.Tag, true, r.Text, false);
+    }
+    else
+    {
+      shaderProperty->AddFragmentShaderReplacement(r.Tag, true, r.Text, false);
+    }
+  }
   in.ShaderVolume = vol;
   in.ShaderDefines = defines;
   in.CustomDeclarations = custom;
@@ -261,13 +251,16 @@ void vtkAdaptiveVolumeMapper::RemoveShader(vtkVolume* vol)
   if (vol && in.ShaderVolume == vol)
   {
     vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-    for (const char* tag : { CustomUniformsTag, DeclarationTag, ImplementationTag })
+    for (const avr::ShaderReplacement& r : avr::ShaderReplacements("", "", ""))
     {
-      shaderProperty->ClearFragmentShaderReplacement(tag, true);
-    }
-    for (const char* tag : { CustomUniformsTag, VertexImplementationTag })
-    {
-      shaderProperty->ClearVertexShaderReplacement(tag, true);
+      if (r.Vertex)
+      {
+        shaderProperty->ClearVertexShaderReplacement(r.Tag, true);
+      }
+      else
+      {
+        shaderProperty->ClearFragmentShaderReplacement(r.Tag, true);
+      }
     }
     vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
     for (int i = uniforms->GetNumberOfUniforms() - 1; i >= 0; --i)

@@ -27,18 +27,6 @@ from . import _core, _scene
 # one list), each known by its name less the prefix: avrRiemann.glsl is "riemann".
 SHADER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shaders")
 SHADER_PREFIX = "avr"
-# VTK's template tags the GLSL relies on, as the compiled mapper's: custom uniforms are declared
-# at the first (VTK's declarations less ours, which the GLSL declares: VTK would declare a
-# sampler as an int), the integrator's functions after computeRayDirection() at the second, the
-# integration replaces the per-sample compositing inside the marching loop at the third; in the
-# vertex shader, after the custom uniforms (VTK's), the box's vertex is moved before VTK
-# transforms it.
-CUSTOM_UNIFORMS_TAG = "//VTK::CustomUniforms::Dec"
-DECLARATION_TAG = "//VTK::ComputeRayDirection::Dec"
-IMPLEMENTATION_TAG = "//VTK::Shading::Impl"
-VERTEX_IMPLEMENTATION_TAG = "//VTK::ComputeClipPos::Impl"
-REQUIRED_TAGS = (CUSTOM_UNIFORMS_TAG, DECLARATION_TAG, IMPLEMENTATION_TAG)
-VERTEX_TAGS = (CUSTOM_UNIFORMS_TAG, VERTEX_IMPLEMENTATION_TAG)
 
 _DEFAULTS = _core.defaults()
 # The enumerations' ranges (clamped, as vtkSetClampMacro does; the mapper has no reference).
@@ -227,10 +215,11 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
     def _remove_shader(self, volume):
         if self._installed and self._installed[0] == id(volume):
             shader = volume.GetShaderProperty()
-            for tag in REQUIRED_TAGS:
-                shader.ClearFragmentShaderReplacement(tag, True)
-            for tag in VERTEX_TAGS:
-                shader.ClearVertexShaderReplacement(tag, True)
+            for vertex, tag, _ in _core.shader_replacements("", "", ""):
+                if vertex:
+                    shader.ClearVertexShaderReplacement(tag, True)
+                else:
+                    shader.ClearFragmentShaderReplacement(tag, True)
             uniforms = shader.GetFragmentCustomUniforms()
             for name in [uniforms.GetNthUniformName(i)
                          for i in range(uniforms.GetNumberOfUniforms())]:
@@ -302,16 +291,13 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
         if self._installed and self._installed[0] != id(volume):
             self._installed = None
         shader = volume.GetShaderProperty()
-        shader.AddFragmentShaderReplacement(CUSTOM_UNIFORMS_TAG, True, custom, False)
-        shader.AddFragmentShaderReplacement(DECLARATION_TAG, True,
-                                            DECLARATION_TAG + declarations, False)
-        shader.AddFragmentShaderReplacement(IMPLEMENTATION_TAG, True, "avrCastRay();\n", False)
-        shader.AddVertexShaderReplacement(CUSTOM_UNIFORMS_TAG, True,
-                                          CUSTOM_UNIFORMS_TAG + "\n" + self._sources["proxy"],
-                                          False)
-        shader.AddVertexShaderReplacement(
-            VERTEX_IMPLEMENTATION_TAG, True,
-            _core.SHADER_PROXY_IMPLEMENTATION + VERTEX_IMPLEMENTATION_TAG, False)
+        # Applied before VTK's substitutions.
+        for vertex, tag, text in _core.shader_replacements(declarations, custom,
+                                                           self._sources["proxy"]):
+            if vertex:
+                shader.AddVertexShaderReplacement(tag, True, text, False)
+            else:
+                shader.AddFragmentShaderReplacement(tag, True, text, False)
         self._installed = installed
 
     def _set_uniforms(self, volume):

@@ -573,7 +573,19 @@ PYBIND11_MODULE(_core, m)
     "The warning a mapper gives when it falls back to the stock ray caster.");
   m.def("is_shader_uniform", &avr::IsShaderUniform, py::arg("name"),
     "Whether a custom uniform of the shader property is one of the GLSL's own.");
-  m.attr("SHADER_PROXY_IMPLEMENTATION") = avr::ShaderProxyImplementation;
+  m.def(
+    "shader_replacements",
+    [](const std::string& declarations, const std::string& custom, const std::string& proxy) {
+      py::list out;
+      for (const avr::ShaderReplacement& r : avr::ShaderReplacements(declarations, custom, proxy))
+      {
+        out.append(py::make_tuple(r.Vertex, r.Tag, r.Text));
+      }
+      return out;
+    },
+    py::arg("declarations"), py::arg("custom"), py::arg("proxy"),
+    "(vertex, tag, text) of each of VTK's template tags the mappers replace "
+    "(avr::ShaderReplacements).");
   m.def("shader_custom_declarations", &avr::ShaderCustomDeclarations, py::arg("vtk_declarations"),
     "What replaces //VTK::CustomUniforms::Dec: VTK's declarations less the GLSL's own.");
 
