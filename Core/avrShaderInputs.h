@@ -24,10 +24,10 @@ constexpr int ShaderMaxPieces = 1 << ShaderMaxPieceSearchSteps;
 /// Texels per piece in the transfer texture (the layout avrModel.glsl describes).
 constexpr int ShaderPieceTexels = 9;
 /// The shader finds a scalar's piece from the first piece of its bin, one of PieceBins equal
-/// bins of the data range and the pieces' starts (a row of the transfer texture holds 2
-/// ShaderPieceTexels of them), searching on only as far as a bin's pieces reach, its first
-/// halving against a start the bin holds: a colour map's evenly spaced nodes take one texel
-/// read, where a search over all pieces takes log2 of their count. The bins start at this
+/// bins of the data range and the pieces' starts (two a texel of the transfer texture, after
+/// the pieces), searching on only as far as a bin's pieces reach, its first halving against a
+/// start the bin holds: a colour map's evenly spaced nodes take one texel read, where a search
+/// over all pieces takes log2 of their count. The bins start at this
 /// many per piece and double, to at most ShaderMaxPieces rows of them, while a bin holds more
 /// than two pieces and doubling makes that fewer.
 constexpr int ShaderPieceBinsPerPiece = 4;

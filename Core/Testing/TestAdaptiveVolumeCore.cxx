@@ -713,6 +713,7 @@ void PixelRays()
       bound);
   }
 }
+
 //------------------------------------------------------------------------------
 // The shader's piece search (avrPieceOf: the first piece of the scalar's bin, then
 // PieceSearchSteps halvings, the first against the start the bin holds, the others against the
@@ -748,7 +749,7 @@ void PieceBins()
   cases.push_back({ "64 nodes and four beyond the data range", beyond, 1 });
   std::vector<double> clustered = { 0.0, 0.4, 1.0 };
   for (int i = 1; i < 32; ++i)
-    clustered.push_back(0.4 + i * 1e-7); // a unit in the last place of float apart, or less
+    clustered.push_back(0.4 + i * 1e-7); // some three units in the last place of float apart
   std::sort(clustered.begin(), clustered.end());
   // No bin parts them: the search reaches over their 33 pieces, 2^6 - 1 at most.
   cases.push_back({ "31 nodes within 3e-6 of 0.4", clustered, 6 });
