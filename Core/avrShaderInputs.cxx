@@ -236,6 +236,7 @@ ShaderTables MakeShaderTables(
   const std::vector<TransferFunction::Piece>& pieces = transfer.GetPieces();
   const std::vector<std::vector<double>>& maxTau = transfer.GetMaxTauTable();
   t.PieceCount = static_cast<int>(pieces.size());
+  // The starts as the shader compares them, in the texture and in the bins built from them.
   std::vector<float> starts(pieces.size());
   std::transform(pieces.begin(), pieces.end(), starts.begin(),
     [&toTable](const TransferFunction::Piece& p) { return toTable(p.X); });
@@ -253,7 +254,7 @@ ShaderTables MakeShaderTables(
       continue;
     }
     const TransferFunction::Piece& p = pieces[k];
-    const float texels[4 * 5] = { toTable(p.X), float(p.Alpha), float(p.Slope * span), float(p.Tau),
+    const float texels[4 * 5] = { starts[k], float(p.Alpha), float(p.Slope * span), float(p.Tau),
       float(p.Color.r), float(p.Color.g), float(p.Color.b), float(p.TauBefore / span),
       float(p.ColorSlope.r * span), float(p.ColorSlope.g * span), float(p.ColorSlope.b * span),
       float(p.EndTau), float(p.EmissionBefore.r / span), float(p.EmissionBefore.g / span),
