@@ -13,10 +13,13 @@
 // two. The ray has a budget: what the estimates may spend grows with the length travelled and
 // with the opacity gathered, and since the estimates are signed, errors of opposite signs
 // cancel as they do along a ray.
-// Where the field's slope bound lets s reach a sharp knot that no sample shows, the step is
-// charged what may hide there, or halved; where s may stray past an onset or a colour knot
-// unseen, it is charged what it may light there. A step with an optically thick segment is
-// halved. Empty blocks are skipped; nearest reconstruction is integrated cell by cell, exactly.
+// Where s may reach a sharp knot that no sample shows, within the bounds the blocks give on
+// how far it may leave the chord between samples and on its slope, the step is charged what
+// may hide there; where two samples straddle a sharp knot that s may not cross as the chord
+// does, the step is shortened to where the chord crosses it; where s may stray past an onset
+// or a colour knot unseen, the step is charged what it may light there. A step with an
+// optically thick segment is halved. Empty blocks are skipped; nearest reconstruction is
+// integrated cell by cell, exactly.
 //
 // The GPU mapper's GLSL is this algorithm, function by function and in the same order:
 // Rendering/Shaders/avrBudget.glsl. A fix here is owed there.
@@ -33,6 +36,8 @@ namespace avr
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+// The bounds of blocks not read: none.
+const BlockRange Unbounded{ -Infinity, Infinity, Infinity, glm::dvec3(Infinity), Infinity };
 
 // What a segment of the ray absorbs and emits per unit transmittance at its start, from the
 // means of tau and C tau over its scalar run.
@@ -199,7 +204,7 @@ double earned(double budget, const Ray& ray, double t, double T)
 }
 
 // The blocks the index box [lo, hi] overlaps, as the GLSL reads them: at most two per axis (a
-// wider box bounds nothing), the union of their ranges, and whether one holds a sharp knot.
+// wider box bounds nothing), the union of their bounds, and whether one holds a sharp knot.
 struct StepBlocks
 {
   BlockRange Range;
@@ -213,11 +218,11 @@ StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3
   glm::ivec3 b1 = glm::ivec3(glm::floor(hi / double(AVR_BLOCK_CELLS)));
   if (glm::any(glm::greaterThan(b1 - b0, glm::ivec3(1))))
   {
-    return StepBlocks{ BlockRange{ -Infinity, Infinity, Infinity }, true };
+    return StepBlocks{ Unbounded, true };
   }
   b0 = glm::clamp(b0, glm::ivec3(0), last);
   b1 = glm::clamp(b1, glm::ivec3(0), last);
-  StepBlocks blocks{ BlockRange{ Infinity, -Infinity, 0.0 }, false };
+  StepBlocks blocks{ BlockRange{ Infinity, -Infinity, 0.0, glm::dvec3(0.0), 0.0 }, false };
   for (int z = b0.z; z <= b1.z; ++z)
   {
     for (int y = b0.y; y <= b1.y; ++y)
@@ -228,6 +233,8 @@ StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3
         blocks.Range.MinScalar = std::min(blocks.Range.MinScalar, b.MinScalar);
         blocks.Range.MaxScalar = std::max(blocks.Range.MaxScalar, b.MaxScalar);
         blocks.Range.MaxSlope = std::max(blocks.Range.MaxSlope, b.MaxSlope);
+        blocks.Range.MaxKink = glm::max(blocks.Range.MaxKink, b.MaxKink);
+        blocks.Range.MaxCross = std::max(blocks.Range.MaxCross, b.MaxCross);
         blocks.Sharp = blocks.Sharp || scene.Index->GetBlockKind({ x, y, z }) == AVR_BLOCK_SHARP;
       }
     }
@@ -271,17 +278,23 @@ double colorBend(const TransferFunction& transfer, const TransferFunction::Point
   return std::max(bend.x, std::max(bend.y, bend.z));
 }
 
-// What s may do between the neighbouring samples u and v, a distance d apart, beyond what
-// they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
-// marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
-// MaxSlope d between them, and where s may cross a sharp knot between them and turn back,
-// which the linear run between them does not see, the answer is infinity (the step is
-// halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
-// far as the step's samples vary (\p variation), and the tau it may reach there counts
-// whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
-// may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
-// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while
-// tau does not change: what it emits off that line, at the most tau there, is counted too.
+// What s may do between the neighbouring samples u and v, a distance d apart at the index points gu
+// and gv, beyond what they show, and the tau it may reach there above theirs. Near sharp knots
+// (only in blocks marked so) the blocks bound how far s may stray: no farther from the chord than
+// Volume::LineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where s may cross
+// a sharp knot between them, the answer is infinity (the step is shortened): even where s runs
+// along the chord the segment's attenuation takes its colour as linear (measured: accepting such
+// pairs where the chord's bound is nought, along an axis within a cell, let 72 of 3,000 random
+// scenes seen along an axis miss epsilon, by up to 15 times). Near onset knots, gentle by
+// definition, s is taken to stray beyond the samples as far as the step's samples vary (\p
+// variation), within the slope bound (measured: within the chord's bound instead, the heads' smooth
+// preset took 20% fewer evaluations, but a random scene's kink of s that the estimates miss, which
+// those charges had kept steps short across, then missed epsilon = 0.001 by 1.4 times), and the tau
+// it may reach there counts whether it lies beyond the knot or past a knot the samples straddle.
+// Beyond a sharp knot tau may fall as well as rise: the samples' tau is what may then go missing.
+// Past a colour knot, within AVR_COLOR_REACH of that reach, the colour may leave the line the
+// samples show while tau does not change: what it emits off that line, at the most tau there, is
+// counted too.
 double beyond(const TransferFunction& transfer, double hidden, double from, double to,
   int fromPiece, int toPiece, double seen)
 {
@@ -289,8 +302,9 @@ double beyond(const TransferFunction& transfer, double hidden, double from, doub
                    : hidden;
 }
 
-double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double variation,
-  const TransferFunction::Point& u, const TransferFunction::Point& v)
+double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3& direction,
+  double d, double variation, const TransferFunction::Point& u, const glm::dvec3& gu,
+  const TransferFunction::Point& v, const glm::dvec3& gv)
 {
   if (u.Piece < 0 || v.Piece < 0)
   {
@@ -307,12 +321,16 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
   const TransferFunction::Point& high = u.Scalar < v.Scalar ? v : u;
   const BlockRange& block = blocks.Range;
   const double reach = block.MaxSlope * d;
-  const double lo = std::max(block.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
-  const double hi = std::min(block.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
-  if (lo >= low.Scalar && hi <= high.Scalar)
+  const double deviation = Volume::LineDeviation(block, direction, gu, gv, d);
+  const double reachLo = std::max(block.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
+  const double reachHi = std::min(block.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
+  if (reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
+  // Where s may stray near sharp knots.
+  const double lo = std::max(reachLo, low.Scalar - deviation);
+  const double hi = std::min(reachHi, high.Scalar + deviation);
   const double seen = std::max(u.Tau, v.Tau);
   double hidden = 0.0;
   // The pieces of the scalars s may reach, found once for the tests below (the samples'
@@ -320,8 +338,8 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
   const TransferFunction& transfer = *scene.Transfer;
   const int loPiece = transfer.PieceOf(lo, low.Piece);
   const int hiPiece = transfer.PieceOf(hi, high.Piece);
-  const double below = std::max(lo, low.Scalar - variation);
-  const double above = std::min(hi, high.Scalar + variation);
+  const double below = std::max(reachLo, low.Scalar - variation);
+  const double above = std::min(reachHi, high.Scalar + variation);
   const int belowPiece = transfer.PieceOf(below, low.Piece);
   const int abovePiece = transfer.PieceOf(above, high.Piece);
   // How far below and above the samples' scalars s is taken to reach unseen: a range each
@@ -377,8 +395,8 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, double d, double 
   // there is nothing to look for (the GLSL compiles this out: AVR_COLOR_KNOTS).
   if (scene.Index->HasColorKnots())
   {
-    const double colorBelow = std::max(lo, low.Scalar - AVR_COLOR_REACH * variation);
-    const double colorAbove = std::min(hi, high.Scalar + AVR_COLOR_REACH * variation);
+    const double colorBelow = std::max(reachLo, low.Scalar - AVR_COLOR_REACH * variation);
+    const double colorAbove = std::min(reachHi, high.Scalar + AVR_COLOR_REACH * variation);
     const int colorBelowPiece = transfer.PieceOf(colorBelow, low.Piece);
     const int colorAbovePiece = transfer.PieceOf(colorAbove, high.Piece);
     if (colorKnotIn(scene, colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
@@ -410,11 +428,15 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
     a.Scalar < m.Scalar ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
   const TransferFunction::Point& high =
     a.Scalar > m.Scalar ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
-  // The block range is read only where a block of the step holds a sharp knot.
-  StepBlocks blocks{ BlockRange{ -Infinity, Infinity, Infinity }, false };
+  // The blocks' bounds, and the samples' index points for them, are read only where a block
+  // of the step may hold a sharp knot.
+  glm::dvec3 g0(0.0), gm(0.0), g1(0.0);
+  StepBlocks blocks{ Unbounded, false };
   if (scene.Index->HasSharpKnots())
   {
-    const glm::dvec3 g0 = ray.IndexAt(t), g1 = ray.IndexAt(t + h);
+    g0 = ray.IndexAt(t);
+    gm = ray.IndexAt(t + 0.5 * h);
+    g1 = ray.IndexAt(t + h);
     blocks = stepBlocks(scene, glm::min(g0, g1), glm::max(g0, g1));
   }
   // The colour's reach lies within the onset's.
@@ -429,8 +451,36 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
   }
   const double d = 0.5 * h;
   return d *
-    std::max(
-      hiddenTau(scene, blocks, d, variation, a, m), hiddenTau(scene, blocks, d, variation, m, b));
+    std::max(hiddenTau(scene, blocks, ray.IndexDirection, d, variation, a, g0, m, gm),
+      hiddenTau(scene, blocks, ray.IndexDirection, d, variation, m, gm, b, g1));
+}
+
+// The step from t to half the floor short of where the chord between the first pair of the
+// step's samples that straddles a sharp knot (an infinite hiddenTau) crosses it, where that
+// is less than half the step: the knot is then approached in one step, not by halvings, and
+// the floor step after it straddles the knot midway. Half the step where the pair straddles
+// more than one knot.
+double crossingStep(const Scene& scene, double hs, double floorStep,
+  const TransferFunction::Point& a, const TransferFunction::Point& m,
+  const TransferFunction::Point& b)
+{
+  auto straddles = [&scene](const TransferFunction::Point& u, const TransferFunction::Point& v) {
+    return u.Piece >= 0 && v.Piece >= 0 &&
+      scene.Index->SharpKnotsThrough(u.Piece) != scene.Index->SharpKnotsThrough(v.Piece);
+  };
+  const bool first = straddles(a, m);
+  const TransferFunction::Point& u = first ? a : m;
+  const TransferFunction::Point& v = first ? m : b;
+  const int lowPiece = std::min(u.Piece, v.Piece), highPiece = std::max(u.Piece, v.Piece);
+  if ((!first && !straddles(m, b)) ||
+    scene.Index->SharpKnotsThrough(highPiece) - scene.Index->SharpKnotsThrough(lowPiece) != 1)
+  {
+    return 0.5 * hs;
+  }
+  const double crossing = (first ? 0.0 : 0.5 * hs) +
+    0.5 * hs * (scene.Index->LastSharpKnot(highPiece) - u.Scalar) / (v.Scalar - u.Scalar);
+  const double to = std::max(crossing - 0.5 * floorStep, floorStep);
+  return to < 0.5 * hs ? to : 0.5 * hs;
 }
 
 // Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
@@ -651,10 +701,11 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
         spent.With(step, T, hidden).Total() > allowed))
     {
       ++result.Rejections;
-      // Halved: the middle sample is the new end.
+      // Halved (the middle sample is the new end), or ended short of a straddled knot.
       const double clampAt =
         hs > settings.MinStep * (1.0 + AVR_STEP_SLACK) ? settings.MinStep : floorStep;
-      h = std::max(0.5 * hs, clampAt);
+      const double to = std::isinf(hidden) ? crossingStep(scene, hs, floorStep, a, m, b) : 0.5 * hs;
+      h = to < 0.5 * hs ? to : std::max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;
       continue;

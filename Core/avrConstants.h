@@ -41,9 +41,13 @@
 // such a segment comes from its front, whose colour the line between its samples decides and
 // the estimate (two lines against one over the whole step) does not check. Measured on the
 // same 12,000 scenes: without it, three rays entering an alpha = 1 band in one step missed
-// epsilon = 0.001 by up to 2 times; at 2, none did, and the benchmark's scenes took the same
-// evaluations (0.4% more on the alpha = 1 band at epsilon = 0.001).
-#define AVR_MAX_SEGMENT_DEPTH 2.0
+// epsilon = 0.001 by up to 2 times; at 2, none did. Once the chord's bound (avrBudget.cxx)
+// let steps near sharp knots grow, steps into opaque bands whose s curved, where attenuation
+// weights the front and the estimate saw an eighth to a fifth of the error, missed by 1.05
+// times at 2 (a held-out scene: segments of 1.9 optical depths) and by 1.1 times at 1 (a scene
+// held out further: 0.8); at 0.5, none of 28,000 scenes misses for it, for 7% more
+// evaluations on the alpha = 1 band and 4% on Marschner-Lobb.
+#define AVR_MAX_SEGMENT_DEPTH 0.5
 
 // Budget control: s runs one way over a step where its runs over the two halves add up to at
 // least this fraction of the longer: the whole step's means then follow from the halves'.
@@ -96,7 +100,8 @@
 #define AVR_SERIES_BELOW 0.2
 
 // Pre-integration: a segment whose scalar run is below this fraction of its ends' offsets into
-// their pieces takes the trapezoid rule in s, where the difference of the integrals would lose
+// their pieces takes the trapezoid rule in s (corrected by its leading error term on one
+// piece: TransferFunction::SegmentMeans), where the difference of the integrals would lose
 // the digits it is divided by (in float, 6e-8 / 1e-2 relative at most). The C++ takes the same
 // fraction, so that both paths judge the same steps alike. Measured: at 1e-3, GL and CPU took
 // the same steps on 92% of Marschner-Lobb's rays, at 1e-2 on 97%.

@@ -61,6 +61,12 @@ bool OutsideUnit(const std::vector<TransferFunction::Node>& nodes, int values)
   return false;
 }
 
+// |x|, or infinity where a difference of values met a non-finite one (NaN).
+double magnitudeOrInfinity(double x)
+{
+  return std::isnan(x) ? Infinity : std::abs(x);
+}
+
 // A scalar as the model reads it: non-finite values are NaN.
 template<class T>
 double ValueOf(T v)
@@ -269,6 +275,23 @@ double Volume::SampleIn(const T* values, const glm::dvec3& index) const
 }
 
 //------------------------------------------------------------------------------
+double Volume::LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
+  const glm::dvec3& from, const glm::dvec3& to, double d)
+{
+  const glm::dvec3 w = glm::abs(direction);
+  double deviation = 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double faces = std::abs(std::floor(to[k]) - std::floor(from[k]));
+    if (faces > 0.0)
+    {
+      deviation += faces * blocks.MaxKink[k] * w[k] * d / 4.0;
+    }
+  }
+  return std::isnan(deviation) ? Infinity : deviation; // an unbounded block times zero
+}
+
+//------------------------------------------------------------------------------
 template<class T>
 void Volume::BuildBlocksIn(const T* values)
 {
@@ -289,6 +312,11 @@ void Volume::BuildBlocksIn(const T* values)
         const glm::ivec3 hi = glm::min(lo + AVR_BLOCK_CELLS, this->Dims - 1);
         double vmin = Infinity, vmax = -Infinity;
         glm::dvec3 edge(0.0); // largest |difference| along each axis between finite neighbours
+        // Largest |second difference| along each axis at the nodes of the faces the block's
+        // cells share (its own faces too), and largest |cross difference| of its cells' faces;
+        // infinite where a value is not finite.
+        glm::dvec3 kink(0.0);
+        double cross = 0.0;
         for (int z = lo.z; z <= hi.z; ++z)
         {
           for (int y = lo.y; y <= hi.y; ++y)
@@ -305,15 +333,30 @@ void Volume::BuildBlocksIn(const T* values)
               vmax = std::max(vmax, v);
               for (int k = 0; k < 3; ++k)
               {
+                glm::ivec3 q = p, o = p;
+                ++q[k];
+                --o[k];
                 if (p[k] < hi[k])
                 {
-                  glm::ivec3 q = p;
-                  ++q[k];
                   const double w = at(q);
                   if (!std::isnan(w))
                   {
                     edge[k] = std::max(edge[k], std::abs(w - v));
                   }
+                  // The cross difference of the face of the cell at p spanned by axes k and
+                  // k + 1.
+                  glm::ivec3 r = p, c = q;
+                  const int j = (k + 1) % 3;
+                  ++r[j];
+                  ++c[j];
+                  if (p[j] < hi[j])
+                  {
+                    cross = std::max(cross, magnitudeOrInfinity(at(c) - at(q) - at(r) + v));
+                  }
+                }
+                if (p[k] > 0 && p[k] + 1 < this->Dims[k])
+                {
+                  kink[k] = std::max(kink[k], magnitudeOrInfinity(at(q) - 2.0 * v + at(o)));
                 }
               }
             }
@@ -328,6 +371,8 @@ void Volume::BuildBlocksIn(const T* values)
         // cell's edge differences, so |grad s| <= |edge / spacing|. Nearest reconstruction
         // jumps: no slope bound.
         r.MaxSlope = this->Nearest ? Infinity : glm::length(edge / this->Spacing);
+        r.MaxKink = this->Nearest ? glm::dvec3(Infinity) : kink;
+        r.MaxCross = this->Nearest ? Infinity : cross;
       }
     }
   }
@@ -596,11 +641,24 @@ void TransferFunction::SegmentMeans(
   }
   const double ds = q.Scalar - p.Scalar;
   // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the pieces), the trapezoid rule in s is as exact.
+  // the offsets into the pieces), the trapezoid rule in s, corrected on one piece by its
+  // leading error term (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs
+  // linearly, ds tau' is u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)),
+  // which is not small where tau curves fast, towards AVR_ALPHA_MAX (measured: epsilon = 1e-6
+  // missed by 2.7 times on a spike's slope just past its peak).
   if (std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
   {
     tau = 0.5 * (p.Tau + q.Tau);
     emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
+    if (p.Piece == q.Piece)
+    {
+      const double u = this->UnitDistance, dTau = q.Tau - p.Tau;
+      tau -= u * dTau * dTau / 12.0;
+      emission -=
+        (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
+    }
+    tau = std::max(tau, 0.0);
+    emission = glm::max(emission, glm::dvec3(0.0));
     return;
   }
   double dTau = q.TauIntegral - p.TauIntegral;
@@ -836,6 +894,7 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
   this->SharpThrough.assign(1, 0);
   this->OnsetThrough.assign(1, 0);
   this->ColorThrough.assign(1, 0);
+  this->LastSharp.assign(1, -Infinity);
   for (size_t i = 1; i < pieces.size(); ++i)
   {
     const TransferFunction::Piece& p = pieces[i];
@@ -853,6 +912,7 @@ void SceneIndex::Build(const Volume& field, const TransferFunction& transfer)
     this->SharpThrough.push_back(this->SharpThrough.back() + (sharp ? 1 : 0));
     this->OnsetThrough.push_back(this->OnsetThrough.back() + (onset ? 1 : 0));
     this->ColorThrough.push_back(this->ColorThrough.back() + (color ? 1 : 0));
+    this->LastSharp.push_back(sharp ? p.X : this->LastSharp.back());
   }
   this->Kinds.clear();
   for (int z = 0; z < this->BlockCount.z; ++z)

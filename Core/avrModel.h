@@ -15,12 +15,15 @@
 namespace avr
 {
 
-/// Bounds of the scalar and of its rate of change over a box of cells.
+/// Bounds of the scalar and of its rate of change over a box of cells, and of how far s along
+/// a line may leave the chord between two of its points (Volume::LineDeviation).
 struct BlockRange
 {
   double MinScalar;
   double MaxScalar;
-  double MaxSlope; // bound on |ds/dt| along any unit-speed world-space line
+  double MaxSlope;    // bound on |ds/dt| along any unit-speed world-space line
+  glm::dvec3 MaxKink; // bound on the jump of ds/di across a cell face normal to index axis i
+  double MaxCross;    // bound on |d2s/di dj|, i != j, within the cells (index units)
 };
 
 /// The types of scalars a Volume reads where they are.
@@ -116,6 +119,15 @@ public:
 
   /// The reconstructed scalar at continuous index coordinates (clamped to the grid).
   double Sample(const glm::dvec3& index) const;
+
+  /// How far s may lie from the chord between the index points \p from and \p to, a distance
+  /// \p d apart along the index-space direction \p direction (per unit of d), within cells
+  /// that \p blocks bounds: at most the chord's bend over its length plus a quarter of the
+  /// slope's jump at each cell face it crosses. Within a cell s along a line is a cubic whose
+  /// second derivative the cross differences bound (d2s/di2 = 0); at a face its slope jumps
+  /// by a blend of the second differences there. Infinity where the blocks bound nothing.
+  static double LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
+    const glm::dvec3& from, const glm::dvec3& to, double d);
 
   /// Min-max grid over blocks of AVR_BLOCK_CELLS^3 cells.
   const glm::ivec3& GetBlockCount() const { return this->BlockCount; }
@@ -344,6 +356,9 @@ public:
   int SharpKnotsThrough(int piece) const { return this->SharpThrough[piece]; }
   int OnsetKnotsThrough(int piece) const { return this->OnsetThrough[piece]; }
   int ColorKnotsThrough(int piece) const { return this->ColorThrough[piece]; }
+  /// The largest sharp knot at or below the start of \p piece (-infinity if none): the knot
+  /// between two scalars whose pieces' SharpKnotsThrough differ by one.
+  double LastSharpKnot(int piece) const { return this->LastSharp[piece]; }
   bool HasSharpKnots() const { return this->SharpThrough.back() > 0; }
   bool HasOnsetKnots() const { return this->OnsetThrough.back() > 0; }
   bool HasColorKnots() const { return this->ColorThrough.back() > 0; }
@@ -354,6 +369,7 @@ private:
   std::vector<int> SharpThrough; // per piece of the transfer functions
   std::vector<int> OnsetThrough;
   std::vector<int> ColorThrough;
+  std::vector<double> LastSharp;
 };
 
 /// The field and transfer functions a ray is integrated through, and their index.

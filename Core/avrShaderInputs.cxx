@@ -109,6 +109,7 @@ std::string ShaderDefines(const ShaderSwitches& s)
   std::ostringstream defines;
   defines << "\n#define AVR_PIECE_SEARCH_STEPS " << s.PieceSearchSteps << "\n"
           << "#define AVR_PIECE_TEXELS " << ShaderPieceTexels << "\n"
+          << "#define AVR_BLOCK_TEXELS " << ShaderBlockTexels << "\n"
           << "#define AVR_NO_SLOPE_BOUND " << NoSlopeBound << "\n"
           << "#define AVR_NEAREST " << (s.Nearest ? 1 : 0) << "\n"
           << "#define AVR_EXACT_TRILINEAR " << (s.ExactInterpolation ? 1 : 0) << "\n"
@@ -216,7 +217,12 @@ ShaderTables MakeShaderTables(
   };
   t.Dimensions = field.GetDimensions();
   t.BlockCount = field.GetBlockCount();
-  t.Blocks.reserve(4 * static_cast<size_t>(t.BlockCount.x) * t.BlockCount.y * t.BlockCount.z);
+  t.Blocks.reserve(
+    4 * ShaderBlockTexels * static_cast<size_t>(t.BlockCount.x) * t.BlockCount.y * t.BlockCount.z);
+  // A bound on a scalar's change in table coordinates (NoSlopeBound if none).
+  auto toTableBound = [span](double bound) {
+    return std::isfinite(bound) ? static_cast<float>(bound / span) : NoSlopeBound;
+  };
   for (int z = 0; z < t.BlockCount.z; ++z)
   {
     for (int y = 0; y < t.BlockCount.y; ++y)
@@ -226,9 +232,13 @@ ShaderTables MakeShaderTables(
         const BlockRange& b = field.GetBlock({ x, y, z });
         t.Blocks.push_back(toTable(b.MinScalar));
         t.Blocks.push_back(toTable(b.MaxScalar));
-        t.Blocks.push_back(
-          std::isfinite(b.MaxSlope) ? static_cast<float>(b.MaxSlope / span) : NoSlopeBound);
+        t.Blocks.push_back(toTableBound(b.MaxSlope));
         t.Blocks.push_back(static_cast<float>(scene.Index->GetBlockKind({ x, y, z })));
+        for (int k = 0; k < 3; ++k)
+        {
+          t.Blocks.push_back(toTableBound(b.MaxKink[k]));
+        }
+        t.Blocks.push_back(toTableBound(b.MaxCross));
       }
     }
   }
@@ -254,6 +264,7 @@ ShaderTables MakeShaderTables(
       continue;
     }
     const TransferFunction::Piece& p = pieces[k];
+    const double lastSharp = scene.Index->LastSharpKnot(static_cast<int>(k));
     const float texels[4 * 5] = { starts[k], float(p.Alpha), float(p.Slope * span), float(p.Tau),
       float(p.Color.r), float(p.Color.g), float(p.Color.b), float(p.TauBefore / span),
       float(p.ColorSlope.r * span), float(p.ColorSlope.g * span), float(p.ColorSlope.b * span),
@@ -261,7 +272,8 @@ ShaderTables MakeShaderTables(
       float(p.EmissionBefore.b / span), float(p.MaxTau),
       float(scene.Index->SharpKnotsThrough(static_cast<int>(k))),
       float(scene.Index->OnsetKnotsThrough(static_cast<int>(k))),
-      float(scene.Index->ColorKnotsThrough(static_cast<int>(k))), 0.0f };
+      float(scene.Index->ColorKnotsThrough(static_cast<int>(k))),
+      std::isfinite(lastSharp) ? toTable(lastSharp) : 0.0f };
     std::copy(texels, texels + 20, row);
     for (size_t level = 0; level < maxTau.size(); ++level)
     {

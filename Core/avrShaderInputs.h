@@ -23,6 +23,9 @@ constexpr int ShaderMaxPieceSearchSteps = 12;
 constexpr int ShaderMaxPieces = 1 << ShaderMaxPieceSearchSteps;
 /// Texels per piece in the transfer texture (the layout avrModel.glsl describes).
 constexpr int ShaderPieceTexels = 9;
+/// Texels per block in the block texture, side by side along x (the layout avrModel.glsl
+/// describes).
+constexpr int ShaderBlockTexels = 2;
 /// The shader finds a scalar's piece from the first piece of its bin, one of PieceBins equal
 /// bins of the data range and the pieces' starts (two a texel of the transfer texture, after
 /// the pieces), searching on only as far as a bin's pieces reach, its first halving against a
@@ -127,7 +130,9 @@ struct ShaderTables
 {
   glm::ivec3 Dimensions{ 0 }; // points per axis
   glm::ivec3 BlockCount{ 0 };
-  std::vector<float> Blocks; // per block: min, max, slope bound, kind (AVR_BLOCK_*)
+  // Per block, ShaderBlockTexels texels: min, max, slope bound, kind (AVR_BLOCK_*); the kink
+  // bounds along x, y and z and the cross-difference bound (BlockRange).
+  std::vector<float> Blocks;
   /// Per piece ShaderPieceTexels RGBA texels, PieceRows rows (the pieces, then rows of X =
   /// 1e30 that a search may read past the last), then per bin its first piece and the start
   /// of the piece 2^(PieceSearchSteps - 1) on, 2 * ShaderPieceTexels bins a row: TransferRows

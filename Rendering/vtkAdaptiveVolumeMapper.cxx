@@ -174,10 +174,10 @@ bool vtkAdaptiveVolumeMapper::UpdateSceneTextures(vtkRenderer* ren, vtkVolume* v
     texture->SetWrapR(vtkTextureObject::ClampToEdge);
   }
   const glm::ivec3& blocks = in.Tables.BlockCount;
-  if (!in.Blocks->Create3DFromRaw(
-        blocks.x, blocks.y, blocks.z, 4, VTK_FLOAT, in.Tables.Blocks.data()))
+  const int width = avr::ShaderBlockTexels * blocks.x;
+  if (!in.Blocks->Create3DFromRaw(width, blocks.y, blocks.z, 4, VTK_FLOAT, in.Tables.Blocks.data()))
   {
-    vtkErrorMacro(<< "Could not create the " << blocks.x << " x " << blocks.y << " x " << blocks.z
+    vtkErrorMacro(<< "Could not create the " << width << " x " << blocks.y << " x " << blocks.z
                   << " min-max block texture.");
     return false;
   }

@@ -4,6 +4,6 @@
 add_executable(TestAdaptiveVolumeCore TestAdaptiveVolumeCore.cxx)
 target_link_libraries(TestAdaptiveVolumeCore PRIVATE AdaptiveVolumeCore)
 
-foreach (part IN ITEMS closed-forms convergence reference hard-cases hostile pixel-rays piece-bins)
+foreach (part IN ITEMS closed-forms convergence reference hard-cases hostile pixel-rays piece-bins guard-bounds)
   add_test(NAME AdaptiveVolumeCore-${part} COMMAND TestAdaptiveVolumeCore ${part})
 endforeach ()

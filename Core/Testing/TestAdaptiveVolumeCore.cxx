@@ -4,7 +4,7 @@
 // own accuracy, and the hard cases along single rays.
 //
 //   TestAdaptiveVolumeCore closed-forms | convergence | reference | hard-cases | hostile |
-//                          pixel-rays | piece-bins
+//                          pixel-rays | piece-bins | guard-bounds
 #include "avrConstants.h"
 #include "avrIntegrator.h"
 #include "avrMarschnerLobb.h"
@@ -476,6 +476,25 @@ void HardCases()
     }
   }
 
+  // A spike across a linear field, obliquely: the pairs of samples that straddle its sharp
+  // knots end their steps at the knots' chord crossings (the secant step), not by halvings,
+  // and those near them are charged nothing where s cannot reach them (the chord's bound):
+  // measured, 142 evaluations when such steps were halved to the floor, 81 now.
+  {
+    const Volume ramp = MakeVolume(glm::ivec3(n), zero, one,
+      [n](const glm::dvec3& p) { return (p.x + 0.5 * p.y + 0.25 * p.z) / (1.75 * (n - 1)); });
+    const TransferFunction t = MakeTransfer(
+      { { 0.0, 0.0 }, { 0.498, 0.0 }, { 0.5, 0.9 }, { 0.502, 0.0 }, { 1.0, 0.0 } }, color);
+    const Settings s = With(Method::Coupled, ErrorControl::Budget, 0.001);
+    const glm::dvec3 o(-5.0, 3.0, 7.0), d = glm::normalize(glm::dvec3(1.0, 0.8, 0.3));
+    const RayResult r = Integrate(ramp, t, o, d, s);
+    const double e =
+      MaxChannelError(r.Rgba, Integrate(ramp, t, o, d, With(Method::Reference)).Rgba);
+    const int most = 100;
+    Check(r.Evaluations <= most, "a spike across a linear field: evaluations", r.Evaluations, most);
+    Check(e <= s.Tolerance, "a spike across a linear field: error", e, s.Tolerance);
+  }
+
   // A tiny tolerance must finish inside the step bound, and be right.
   {
     const Case& c = cases[0];
@@ -808,6 +827,126 @@ void PieceBins()
       tables.PieceSearchSteps, c.MostSteps);
   }
 }
+
+//------------------------------------------------------------------------------
+// The bounds the guard reads. Volume::LineDeviation bounds how far s strays from the chord
+// between two points: it is reached exactly by the closed forms it is built from (the kink of
+// the trilinear x^2 at a face mid-segment, the parabola of x y along a diagonal), zero along an
+// axis within a cell, infinite across a node that is not finite, and never below the largest
+// gap, measured at 1,000 points, on 4,000 random segments (short and long, any direction)
+// through random fields on anisotropic grids. SceneIndex::LastSharpKnot names the knot the
+// secant aims at.
+void GuardBounds()
+{
+  const double roundOff = 1e-9;
+  // The largest |s - chord| from `from` along the index direction w for d, at 1,000 points.
+  auto gap = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
+    const double s0 = v.Sample(from), s1 = v.Sample(from + w * d);
+    double worst = 0.0;
+    for (int i = 1; i < 1000; ++i)
+    {
+      const double f = i / 1000.0;
+      worst = std::max(worst, std::abs(v.Sample(from + w * (f * d)) - (s0 + f * (s1 - s0))));
+    }
+    return worst;
+  };
+  auto bound = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
+    return Volume::LineDeviation(v.GetBlock({ 0, 0, 0 }), w, from, from + w * d, d);
+  };
+  {
+    const Volume kink = MakeVolume(glm::ivec3(5, 2, 2), glm::dvec3(0.0), glm::dvec3(1.0),
+      [](const glm::dvec3& p) { return p.x * p.x; });
+    const glm::dvec3 from(0.5, 0.5, 0.5), w(1.0, 0.0, 0.0);
+    const double g = gap(kink, from, w, 1.0), b = bound(kink, from, w, 1.0);
+    Check(std::abs(b - g) < roundOff, "x^2's kink mid-segment: the bound is the gap (0.5)", b, g);
+  }
+  {
+    const Volume saddle = MakeVolume(glm::ivec3(3, 3, 2), glm::dvec3(0.0), glm::dvec3(1.0),
+      [](const glm::dvec3& p) { return p.x * p.y; });
+    const glm::dvec3 from(0.0, 0.0, 0.5), w(std::sqrt(0.5), std::sqrt(0.5), 0.0);
+    const double g = gap(saddle, from, w, std::sqrt(2.0)),
+                 b = bound(saddle, from, w, std::sqrt(2.0));
+    Check(std::abs(b - g) < roundOff, "x y along the diagonal: the bound is the gap (0.25)", b, g);
+  }
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  auto field = [&](bool smooth, const glm::ivec3& dims, const glm::dvec3& spacing, bool hole) {
+    std::vector<double> values;
+    for (int i = 0; i < dims.x * dims.y * dims.z; ++i)
+      values.push_back(100.0 * uniform(random));
+    if (smooth)
+      for (int k = 0, i = 0; k < dims.z; ++k)
+        for (int j = 0; j < dims.y; ++j)
+          for (int l = 0; l < dims.x; ++l, ++i)
+            values[i] = 50.0 +
+              40.0 * std::sin(0.9 * l * spacing.x + 0.5 * j * spacing.y) *
+                std::cos(0.7 * k * spacing.z);
+    if (hole)
+      values[values.size() / 2] = std::numeric_limits<double>::quiet_NaN();
+    Volume v;
+    std::string error;
+    v.Set(dims, glm::dvec3(0.0), spacing, values, false, &error);
+    return v;
+  };
+  {
+    const Volume v = field(false, glm::ivec3(5), glm::dvec3(1.0), false);
+    const double b = bound(v, glm::dvec3(1.2, 2.5, 0.7), glm::dvec3(0.0, 0.0, 1.0), 0.25);
+    Check(b == 0.0, "random field, along an axis within a cell: no deviation", b, 0.0);
+    const Volume holed = field(false, glm::ivec3(5), glm::dvec3(1.0), true);
+    const double h = bound(holed, glm::dvec3(1.2, 2.5, 0.7), glm::dvec3(0.6, 0.0, 0.8), 2.0);
+    Check(std::isinf(h), "a node that is not finite in the block: no bound", h, 0.0);
+  }
+  double worst = 0.0, tightest = 0.0;
+  int segments = 0;
+  for (int n = 0; n < 40; ++n)
+  {
+    const glm::ivec3 dims(
+      2 + int(4 * uniform(random)), 2 + int(4 * uniform(random)), 2 + int(4 * uniform(random)));
+    const glm::dvec3 spacing(
+      0.5 + 1.5 * uniform(random), 0.5 + 1.5 * uniform(random), 0.5 + 1.5 * uniform(random));
+    const Volume v = field(n % 2 == 0, dims, spacing, false);
+    const glm::dvec3 last = glm::dvec3(dims - 1);
+    while (segments < 100 * (n + 1))
+    {
+      const glm::dvec3 from = last * glm::dvec3(uniform(random), uniform(random), uniform(random));
+      glm::dvec3 u(uniform(random) - 0.5, uniform(random) - 0.5, uniform(random) - 0.5);
+      u /= glm::length(u);
+      const glm::dvec3 w = u / spacing; // index units per unit of world length
+      const double d = (segments % 2 == 0 ? 0.05 : 2.0) * uniform(random);
+      const glm::dvec3 to = from + w * d;
+      if (glm::any(glm::lessThan(to, glm::dvec3(0.0))) || glm::any(glm::greaterThan(to, last)))
+        continue;
+      ++segments;
+      const double g = gap(v, from, w, d), b = bound(v, from, w, d);
+      worst = std::max(worst, g - b);
+      tightest = std::max(tightest, b > 0.0 ? g / b : 0.0);
+    }
+  }
+  Check(worst <= roundOff, "4,000 random segments: largest gap above the bound", worst, roundOff);
+  Check(
+    tightest >= 0.5, "and the bound is no more than twice the largest gap on some", tightest, 0.5);
+
+  // The knots of a spike: sharp at its foot, peak and end; LastSharpKnot names the last of
+  // them at or below each piece's start.
+  const Volume ramp = MakeVolume(
+    glm::ivec3(8, 2, 2), glm::dvec3(0.0), glm::dvec3(1.0), [](const glm::dvec3& p) { return p.x; });
+  const TransferFunction spike = MakeTransfer(
+    { { 0.0, 0.0 }, { 3.0, 0.0 }, { 3.05, 0.9 }, { 3.1, 0.0 }, { 5.0, 0.0 }, { 6.0, 0.1 } },
+    { { 0.0, glm::dvec3(1.0) } });
+  SceneIndex index;
+  index.Build(ramp, spike);
+  int wrong = 0;
+  const std::vector<TransferFunction::Piece>& pieces = spike.GetPieces();
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    double expected = -std::numeric_limits<double>::infinity();
+    for (double knot : { 3.0, 3.05, 3.1 })
+      expected = pieces[p].X >= knot && p > 0 ? knot : expected;
+    wrong += index.LastSharpKnot(int(p)) == expected ? 0 : 1;
+  }
+  Check(wrong == 0 && index.SharpKnotsThrough(int(pieces.size()) - 1) == 3,
+    "a spike's three sharp knots, the last at or below each piece", wrong, 0);
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -827,10 +966,13 @@ int main(int argc, char* argv[])
     PixelRays();
   else if (which == "piece-bins")
     PieceBins();
+  else if (which == "guard-bounds")
+    GuardBounds();
   else
   {
     std::fprintf(stderr,
-      "usage: %s closed-forms|convergence|reference|hard-cases|hostile|pixel-rays|piece-bins\n",
+      "usage: %s closed-forms|convergence|reference|hard-cases|hostile|pixel-rays|piece-bins|"
+      "guard-bounds\n",
       argv[0]);
     return 2;
   }

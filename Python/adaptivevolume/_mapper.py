@@ -264,6 +264,7 @@ class vtkAdaptiveVolumeMapper(vtkOpenGLGPUVolumeRayCastMapper):
                 for wrap in (texture.SetWrapS, texture.SetWrapT, texture.SetWrapR):
                     wrap(vtkTextureObject.ClampToEdge)
             nx, ny, nz = self._scene.block_count
+            nx *= _core.BLOCK_TEXELS
             blocks = np.ascontiguousarray(self._scene.blocks)
             if not self._blocks.Create3DFromRaw(nx, ny, nz, 4, VTK_FLOAT, blocks):
                 raise ValueError("Could not create the %d x %d x %d min-max block texture."

@@ -412,6 +412,7 @@ PYBIND11_MODULE(_core, m)
   m.attr("MAX_PIECES") = avr::ShaderMaxPieces;
   m.attr("MIN_TOLERANCE") = avr::ShaderMinTolerance;
   m.attr("PIECE_TEXELS") = avr::ShaderPieceTexels;
+  m.attr("BLOCK_TEXELS") = avr::ShaderBlockTexels;
 
   py::class_<ImageScene>(m, "ImageScene",
     "A volume (scalars (nz, ny, nx) in VTK's point order) and its piecewise-linear transfer "
@@ -456,7 +457,7 @@ PYBIND11_MODULE(_core, m)
     .def_property_readonly("blocks",
       [](const ShaderScene& s) {
         const glm::ivec3& b = s.Tables.BlockCount;
-        py::array_t<float> out({ b.z, b.y, b.x, 4 });
+        py::array_t<float> out({ b.z, b.y, avr::ShaderBlockTexels * b.x, 4 });
         std::copy(s.Tables.Blocks.begin(), s.Tables.Blocks.end(), out.mutable_data());
         return out;
       })

@@ -205,23 +205,29 @@ float avrColorBend(avrPoint low, avrPoint high, float s, int piece)
   return max(bend.x, max(bend.y, bend.z));
 }
 
-// What s may do between the neighbouring samples u and v, a distance d apart, beyond what
-// they show, and the tau it may reach there above theirs. Near sharp knots (only in blocks
-// marked so) the block's slope bound says how far s may stray: |s(t) - u| + |s(t) - v| <=
-// MaxSlope d between them, and where s may cross a sharp knot between them and turn back,
-// which the linear run between them does not see, the answer is infinity (the step is
-// halved). Near onset knots, gentle by definition, s is taken to stray beyond the samples as
-// far as the step's samples vary (variation), and the tau it may reach there counts
-// whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot tau
-// may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
-// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while
-// tau does not change: what it emits off that line, at the most tau there, is counted too.
+// What s may do between the neighbouring samples u and v, a distance d apart at the index points gu
+// and gv, beyond what they show, and the tau it may reach there above theirs. Near sharp knots
+// (only in blocks marked so) the blocks bound how far s may stray: no farther from the chord than
+// avrLineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where s may cross a
+// sharp knot between them, the answer is infinity (the step is shortened): even where s runs along
+// the chord the segment's attenuation takes its colour as linear (measured: accepting such pairs
+// where the chord's bound is nought, along an axis within a cell, let 72 of 3,000 random scenes
+// seen along an axis miss epsilon, by up to 15 times). Near onset knots, gentle by definition, s is
+// taken to stray beyond the samples as far as the step's samples vary (variation), within the slope
+// bound (measured: within the chord's bound instead, the heads' smooth preset took 20% fewer
+// evaluations, but a random scene's kink of s that the estimates miss, which those charges had kept
+// steps short across, then missed epsilon = 0.001 by 1.4 times), and the tau it may reach there
+// counts whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot
+// tau may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
+// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while tau
+// does not change: what it emits off that line, at the most tau there, is counted too.
 float avrBeyond(float hidden, float from, float to, int fromPiece, int toPiece, float seen)
 {
   return from < to ? max(hidden, avrMaxTau(from, to, fromPiece, toPiece) - seen) : hidden;
 }
 
-float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, avrPoint v)
+float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variation, avrPoint u,
+  vec3 gu, avrPoint v, vec3 gv)
 {
   if (u.Piece < 0 || v.Piece < 0)
   {
@@ -235,19 +241,23 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
   avrPoint low = u.Scalar < v.Scalar ? u : v;
   avrPoint high = u.Scalar < v.Scalar ? v : u;
   float reach = blocks.MaxSlope * d;
-  float lo = max(blocks.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
-  float hi = min(blocks.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
-  if (lo >= low.Scalar && hi <= high.Scalar)
+  float deviation = avrLineDeviation(blocks, direction, gu, gv, d);
+  float reachLo = max(blocks.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
+  float reachHi = min(blocks.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
+  if (reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
+  // Where s may stray near sharp knots.
+  float lo = max(reachLo, low.Scalar - deviation);
+  float hi = min(reachHi, high.Scalar + deviation);
   float seen = max(u.Tau, v.Tau);
   float hidden = 0.0;
   // The pieces of the scalars s may reach, found once for the tests below.
   int loPiece = avrPieceOf(lo);
   int hiPiece = avrPieceOf(hi);
-  float below = max(lo, low.Scalar - variation);
-  float above = min(hi, high.Scalar + variation);
+  float below = max(reachLo, low.Scalar - variation);
+  float above = min(reachHi, high.Scalar + variation);
   int belowPiece = avrPieceOf(below);
   int abovePiece = avrPieceOf(above);
   // How far below and above the samples' scalars s is taken to reach unseen: a range each
@@ -299,8 +309,8 @@ float avrHiddenTau(avrBlockRange blocks, float d, float variation, avrPoint u, a
   }
 #endif
 #if AVR_COLOR_KNOTS
-  float colorBelow = max(lo, low.Scalar - AVR_COLOR_REACH * variation);
-  float colorAbove = min(hi, high.Scalar + AVR_COLOR_REACH * variation);
+  float colorBelow = max(reachLo, low.Scalar - AVR_COLOR_REACH * variation);
+  float colorAbove = min(reachHi, high.Scalar + AVR_COLOR_REACH * variation);
   int colorBelowPiece = avrPieceOf(colorBelow);
   int colorAbovePiece = avrPieceOf(colorAbove);
   if (avrColorKnotIn(colorBelow, colorAbove, colorBelowPiece, colorAbovePiece))
@@ -327,13 +337,18 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
   // The samples with the least and the largest scalar.
   avrPoint low = a.Scalar < m.Scalar ? (a.Scalar < b.Scalar ? a : b) : (m.Scalar < b.Scalar ? m : b);
   avrPoint high = a.Scalar > m.Scalar ? (a.Scalar > b.Scalar ? a : b) : (m.Scalar > b.Scalar ? m : b);
-  // The block range is read only where a block of the step holds a sharp knot; without sharp
-  // knots the reads are compiled out, since a branch not taken costs its code all the same.
-  avrBlockRange blocks =
-    avrBlockRange(-AVR_INFINITY, AVR_INFINITY, AVR_INFINITY, float(AVR_BLOCK_PLAIN));
+  // The blocks' bounds, and the samples' index points for them, are read only where a block of
+  // the step may hold a sharp knot; without sharp knots the reads are compiled out, since a
+  // branch not taken costs its code all the same.
+  vec3 g0 = vec3(0.0);
+  vec3 gm = vec3(0.0);
+  vec3 g1 = vec3(0.0);
+  avrBlockRange blocks = avrBlockRange(-AVR_INFINITY, AVR_INFINITY, AVR_INFINITY,
+    float(AVR_BLOCK_PLAIN), vec3(AVR_NO_SLOPE_BOUND), AVR_NO_SLOPE_BOUND);
 #if AVR_SHARP_KNOTS
-  vec3 g0 = avrIndexAt(ray, t);
-  vec3 g1 = avrIndexAt(ray, t + h);
+  g0 = avrIndexAt(ray, t);
+  gm = avrIndexAt(ray, t + 0.5 * h);
+  g1 = avrIndexAt(ray, t + h);
   blocks = avrStepBlocks(min(g0, g1), max(g0, g1));
 #endif
   // The colour's reach lies within the onset's. Without onset (colour) knots in the data's
@@ -355,8 +370,36 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
     return 0.0;
   }
   float d = 0.5 * h;
-  float hidden = max(avrHiddenTau(blocks, d, variation, a, m), avrHiddenTau(blocks, d, variation, m, b));
+  float hidden = max(avrHiddenTau(blocks, ray.IndexDirection, d, variation, a, g0, m, gm),
+    avrHiddenTau(blocks, ray.IndexDirection, d, variation, m, gm, b, g1));
   return hidden >= AVR_INFINITY ? AVR_INFINITY : d * hidden;
+}
+
+// The step from t to half the floor short of where the chord between the first pair of the
+// step's samples that straddles a sharp knot (an infinite avrHiddenTau) crosses it, where that
+// is less than half the step: the knot is then approached in one step, not by halvings, and
+// the floor step after it straddles the knot midway. Half the step where the pair straddles
+// more than one knot.
+float avrCrossingStep(float hs, float floorStep, avrPoint a, avrPoint m, avrPoint b)
+{
+  float sharpA = avrPieceTexel(max(a.Piece, 0), 4).x;
+  float sharpM = avrPieceTexel(max(m.Piece, 0), 4).x;
+  float sharpB = avrPieceTexel(max(b.Piece, 0), 4).x;
+  bool first = a.Piece >= 0 && m.Piece >= 0 && sharpA != sharpM;
+  avrPoint u = first ? a : m;
+  avrPoint v = first ? m : b;
+  float sharpU = first ? sharpA : sharpM;
+  float sharpV = first ? sharpM : sharpB;
+  bool second = m.Piece >= 0 && b.Piece >= 0 && sharpM != sharpB;
+  if ((!first && !second) || abs(sharpV - sharpU) != 1.0)
+  {
+    return 0.5 * hs;
+  }
+  float knot = avrPieceTexel(max(u.Piece, v.Piece), 4).w;
+  float crossing =
+    (first ? 0.0 : 0.5 * hs) + 0.5 * hs * (knot - u.Scalar) / (v.Scalar - u.Scalar);
+  float to = max(crossing - 0.5 * floorStep, floorStep);
+  return to < 0.5 * hs ? to : 0.5 * hs;
 }
 
 // Empty-space skipping: if the block the ray is in at t has zero opacity over its whole scalar
@@ -366,7 +409,7 @@ float avrEmptyBlockExit(avrRay ray, float t)
   vec3 g = avrIndexAt(ray, t);
   vec3 d = ray.IndexDirection;
   ivec3 b = avrBlockAt(g, d);
-  if (texelFetch(avr_blocks, b, 0).w != float(AVR_BLOCK_EMPTY))
+  if (avrBlockTexel(b, 0).w != float(AVR_BLOCK_EMPTY))
   {
     return t;
   }
@@ -552,9 +595,14 @@ avrRayResult avrIntegrateBudget(avrRay ray)
         avrTotal(avrWith(spent, step, T, hidden)) > allowed))
     {
       ++result.Rejections;
-      // Halved: the middle sample is the new end.
+      // Halved (the middle sample is the new end), or ended short of a straddled knot.
       float clampAt = hs > avr_minStep * (1.0 + AVR_STEP_SLACK) ? avr_minStep : floorStep;
-      h = max(0.5 * hs, clampAt);
+      float to = 0.5 * hs;
+#if AVR_SHARP_KNOTS
+      // Only a straddled sharp knot hides an infinity.
+      to = hidden >= AVR_INFINITY ? avrCrossingStep(hs, floorStep, a, m, b) : to;
+#endif
+      h = to < 0.5 * hs ? to : max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;
       continue;

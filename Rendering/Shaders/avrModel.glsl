@@ -69,14 +69,17 @@ uniform int avr_nearCapped;
 // coordinates (avr::Volume::SetWholeBounds).
 uniform vec3 avr_wholeMin;
 uniform vec3 avr_wholeMax;
-// Min-max grid: per block of AVR_BLOCK_CELLS^3 cells, the scalar range, the bound on |grad s|
-// along a unit dataset length (AVR_NO_SLOPE_BOUND if none), and its kind (AVR_BLOCK_*).
+// Min-max grid: per block of AVR_BLOCK_CELLS^3 cells, AVR_BLOCK_TEXELS texels side by side
+// along x: the scalar range, the bound on |grad s| along a unit dataset length, and its kind
+// (AVR_BLOCK_*); the bounds on the slope's jump at faces normal to x, y and z and on the cross
+// differences (avr::BlockRange; AVR_NO_SLOPE_BOUND where a bound is none).
 uniform sampler3D avr_blocks;
 uniform vec3 avr_blockCount;
 // The transfer functions' pieces, a row each (avr::TransferFunction::Piece, in table
 // coordinates; rows past the last hold X = 1e30):
 //   0: X, Alpha, Slope, Tau        1: Color, TauBefore      2: ColorSlope, EndTau
-//   3: EmissionBefore, MaxTau      4: sharp, onset and colour knots through the piece (SceneIndex)
+//   3: EmissionBefore, MaxTau      4: sharp, onset and colour knots through the piece, and the
+//                                     last sharp knot at or below its start (SceneIndex)
 //   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
 // From row avr_binRow on, per bin of the equal bins of [0, 1] and the pieces' starts, its
 // first piece and the start of the piece 2^(AVR_PIECE_SEARCH_STEPS - 1) on, two bins a texel,
@@ -111,6 +114,8 @@ struct avrBlockRange
   float MaxScalar;
   float MaxSlope;
   float Kind; // the largest AVR_BLOCK_* of the blocks (AVR_BLOCK_SHARP: one holds a sharp knot)
+  vec3 MaxKink;  // the largest jump of ds/di at a face normal to axis i
+  float MaxCross; // the largest cross difference
 };
 
 // Clips [t0, t1] of the ray to the box [lo, hi] (index coordinates); false if nothing is left.
@@ -407,11 +412,24 @@ void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
   }
   float ds = q.Scalar - p.Scalar;
   // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the pieces), the trapezoid rule in s is as exact.
+  // the offsets into the pieces), the trapezoid rule in s, corrected on one piece by its
+  // leading error term (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs
+  // linearly, ds tau' is u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)),
+  // which is not small where tau curves fast, towards AVR_ALPHA_MAX.
   if (abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
   {
     tau = 0.5 * (p.Tau + q.Tau);
     emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
+    if (p.Piece == q.Piece)
+    {
+      float u = avr_unitDistance;
+      float dTau = q.Tau - p.Tau;
+      tau -= u * dTau * dTau / 12.0;
+      emission -=
+        (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
+    }
+    tau = max(tau, 0.0);
+    emission = max(emission, vec3(0.0));
     return;
   }
   float dTau = q.TauIntegral - p.TauIntegral;
@@ -500,14 +518,41 @@ ivec3 avrBlockAt(vec3 g, vec3 d)
   return ivec3(clamp(b, vec3(0.0), avr_blockCount - 1.0));
 }
 
+// Texel column of block b.
+vec4 avrBlockTexel(ivec3 b, int column)
+{
+  return texelFetch(avr_blocks, ivec3(AVR_BLOCK_TEXELS * b.x + column, b.y, b.z), 0);
+}
+
 // Adds block b0 + offset (clamped to b1) to the blocks r.
 void avrUnionBlock(inout avrBlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
 {
-  vec4 b = texelFetch(avr_blocks, min(b0 + offset, b1), 0);
+  ivec3 at = min(b0 + offset, b1);
+  vec4 b = avrBlockTexel(at, 0);
+  vec4 bends = avrBlockTexel(at, 1);
   r.MinScalar = min(r.MinScalar, b.x);
   r.MaxScalar = max(r.MaxScalar, b.y);
   r.MaxSlope = max(r.MaxSlope, b.z);
   r.Kind = max(r.Kind, b.w);
+  r.MaxKink = max(r.MaxKink, bends.xyz);
+  r.MaxCross = max(r.MaxCross, bends.w);
+}
+
+// How far s may lie from the chord between the index points from and to, a distance d apart
+// along the index-space direction (per unit of d), within the blocks (avr::Volume::
+// LineDeviation): the chord's bend over its length plus a quarter of the slope's jump at each
+// cell face it crosses; AVR_INFINITY where the blocks bound nothing.
+float avrLineDeviation(avrBlockRange blocks, vec3 direction, vec3 from, vec3 to, float d)
+{
+  vec3 w = abs(direction);
+  vec3 faces = abs(floor(to) - floor(from));
+  if (blocks.MaxCross >= AVR_NO_SLOPE_BOUND ||
+    any(greaterThan(faces * step(AVR_NO_SLOPE_BOUND, blocks.MaxKink), vec3(0.0))))
+  {
+    return AVR_INFINITY;
+  }
+  return 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0 +
+    dot(faces * blocks.MaxKink, w) * d / 4.0;
 }
 
 // The blocks the index-space box [lo, hi] overlaps: at most two per axis, written out, a wider
@@ -518,12 +563,13 @@ avrBlockRange avrStepBlocks(vec3 lo, vec3 hi)
   ivec3 b1 = ivec3(floor(hi / float(AVR_BLOCK_CELLS)));
   if (any(greaterThan(b1 - b0, ivec3(1))))
   {
-    return avrBlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND, float(AVR_BLOCK_SHARP));
+    return avrBlockRange(-1e30, 1e30, AVR_NO_SLOPE_BOUND, float(AVR_BLOCK_SHARP),
+      vec3(AVR_NO_SLOPE_BOUND), AVR_NO_SLOPE_BOUND);
   }
   ivec3 last = ivec3(avr_blockCount) - 1;
   b0 = clamp(b0, ivec3(0), last);
   b1 = clamp(b1, ivec3(0), last);
-  avrBlockRange r = avrBlockRange(1e30, -1e30, 0.0, float(AVR_BLOCK_PLAIN));
+  avrBlockRange r = avrBlockRange(1e30, -1e30, 0.0, float(AVR_BLOCK_PLAIN), vec3(0.0), 0.0);
   avrUnionBlock(r, b0, b1, ivec3(0, 0, 0));
   avrUnionBlock(r, b0, b1, ivec3(1, 0, 0));
   avrUnionBlock(r, b0, b1, ivec3(0, 1, 0));
