@@ -321,23 +321,17 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
   const TransferFunction::Point& high = u.Scalar < v.Scalar ? v : u;
   const BlockRange& block = blocks.Range;
   const double reach = block.MaxSlope * d;
-  const double deviation = Volume::LineDeviation(block, direction, gu, gv, d);
   const double reachLo = std::max(block.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
   const double reachHi = std::min(block.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
   if (reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
-  // Where s may stray near sharp knots.
-  const double lo = std::max(reachLo, low.Scalar - deviation);
-  const double hi = std::min(reachHi, high.Scalar + deviation);
   const double seen = std::max(u.Tau, v.Tau);
   double hidden = 0.0;
   // The pieces of the scalars s may reach, found once for the tests below (the samples'
   // pieces are the hints).
   const TransferFunction& transfer = *scene.Transfer;
-  const int loPiece = transfer.PieceOf(lo, low.Piece);
-  const int hiPiece = transfer.PieceOf(hi, high.Piece);
   const double below = std::max(reachLo, low.Scalar - variation);
   const double above = std::min(reachHi, high.Scalar + variation);
   const int belowPiece = transfer.PieceOf(below, low.Piece);
@@ -354,6 +348,12 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
     {
       return Infinity;
     }
+    // Where s may stray near sharp knots: within the chord's bound too.
+    const double deviation = Volume::LineDeviation(block, direction, gu, gv, d);
+    const double lo = std::max(reachLo, low.Scalar - deviation);
+    const double hi = std::min(reachHi, high.Scalar + deviation);
+    const int loPiece = transfer.PieceOf(lo, low.Piece);
+    const int hiPiece = transfer.PieceOf(hi, high.Piece);
     const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
     const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
     if (under)
@@ -374,9 +374,9 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
       hidden = seen;
     }
   }
-  // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
-  // range only where no sharp knot did (the GLSL compiles this out where no onset knot lies
-  // in the data's range: AVR_ONSET_KNOTS).
+  // The onset's reach (below, above) lies within the slope bound's (reachLo, reachHi): it
+  // widens a range only where no sharp knot did (the GLSL compiles this out where no onset
+  // knot lies in the data's range: AVR_ONSET_KNOTS).
   if (onsetKnotIn(scene, below, above, belowPiece, abovePiece))
   {
     if (below < from)

@@ -241,21 +241,15 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
   avrPoint low = u.Scalar < v.Scalar ? u : v;
   avrPoint high = u.Scalar < v.Scalar ? v : u;
   float reach = blocks.MaxSlope * d;
-  float deviation = avrLineDeviation(blocks, direction, gu, gv, d);
   float reachLo = max(blocks.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
   float reachHi = min(blocks.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
   if (reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
-  // Where s may stray near sharp knots.
-  float lo = max(reachLo, low.Scalar - deviation);
-  float hi = min(reachHi, high.Scalar + deviation);
   float seen = max(u.Tau, v.Tau);
   float hidden = 0.0;
   // The pieces of the scalars s may reach, found once for the tests below.
-  int loPiece = avrPieceOf(lo);
-  int hiPiece = avrPieceOf(hi);
   float below = max(reachLo, low.Scalar - variation);
   float above = min(reachHi, high.Scalar + variation);
   int belowPiece = avrPieceOf(below);
@@ -272,6 +266,12 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
     {
       return AVR_INFINITY;
     }
+    // Where s may stray near sharp knots: within the chord's bound too.
+    float deviation = avrLineDeviation(blocks, direction, gu, gv, d);
+    float lo = max(reachLo, low.Scalar - deviation);
+    float hi = min(reachHi, high.Scalar + deviation);
+    int loPiece = avrPieceOf(lo);
+    int hiPiece = avrPieceOf(hi);
     bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
     bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
     if (under)
@@ -291,8 +291,8 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
       hidden = seen;
     }
   }
-  // The onset's reach (below, above) lies within the slope bound's (lo, hi): it widens a
-  // range only where no sharp knot did.
+  // The onset's reach (below, above) lies within the slope bound's (reachLo, reachHi): it
+  // widens a range only where no sharp knot did.
 #if AVR_ONSET_KNOTS
   if (avrOnsetKnotIn(below, above, belowPiece, abovePiece))
   {
