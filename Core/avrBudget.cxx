@@ -15,11 +15,12 @@
 // cancel as they do along a ray.
 // Where s may reach a sharp knot that no sample shows, within the bounds the blocks give on
 // how far it may leave the chord between samples and on its slope, the step is charged what
-// may hide there; where two samples straddle a sharp knot that s may not cross as the chord
-// does, the step is shortened to where the chord crosses it; where s may stray past an onset
-// or a colour knot unseen, the step is charged what it may light there. A step with an
-// optically thick segment is halved. Empty blocks are skipped; nearest reconstruction is
-// integrated cell by cell, exactly.
+// may hide there; where two samples straddle a sharp knot, what their segment may be off by
+// (as attenuation weights its colour, and as s leaves the chord), or, across too many pieces
+// to look through, the step is shortened to where the chord crosses the knot; where s may
+// stray past an onset or a colour knot unseen, the step is charged what it may light there.
+// A step with an optically thick segment is halved. Empty blocks are skipped; nearest
+// reconstruction is integrated cell by cell, exactly.
 //
 // The GPU mapper's GLSL is this algorithm, function by function and in the same order:
 // Rendering/Shaders/avrBudget.glsl. A fix here is owed there.
@@ -278,23 +279,95 @@ double colorBend(const TransferFunction& transfer, const TransferFunction::Point
   return std::max(bend.x, std::max(bend.y, bend.z));
 }
 
+// Whether the knot at the start of \p piece is sharp (none past the last piece).
+bool sharpKnotAt(const Scene& scene, int piece)
+{
+  return piece > 0 && piece < static_cast<int>(scene.Transfer->GetPieces().size()) &&
+    scene.Index->SharpKnotsThrough(piece) != scene.Index->SharpKnotsThrough(piece - 1);
+}
+
+// What a segment, d long and of optical depth \p depth, from the sample low to the sample high
+// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
+// tau), where s strays no farther than \p deviation from the chord, within [lo, hi] (of the
+// pieces loPiece and hiPiece):
+// - Along the chord its means are exact; only the weighting of its colour by attenuation is
+//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
+//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
+//   weighted by tau alone, moved by the gradient term. The weights differ by at most
+//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
+//   so the weighting is off by half the colour's range times that, and by the gradient term
+//   (measured: uncharged, 13 of 3,000 random scenes seen along an axis, where the chord's
+//   bound is nought within cells, missed epsilon, by up to 4.9 times).
+// - Off the chord, where it lies within the deviation of the sharp pieces (those between sharp
+//   knots, both of whose ends are sharp), tau and the colour differ from theirs on the chord
+//   by at most their steepest slopes times the deviation, tau by no more than the most tau
+//   there (\p reached), the colour by no more than its range; elsewhere s keeps to pieces that
+//   are not sharp, as between samples that straddle nothing (measured: without the colour's
+//   share, a colour edge crossed by a step where s strayed far from the chord missed
+//   epsilon = 0.001 by 1.09 times).
+// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
+double straddleTau(const Scene& scene, double d, double depth, double deviation, double reached,
+  const TransferFunction::Point& low, const TransferFunction::Point& high, double lo, double hi,
+  int loPiece, int hiPiece)
+{
+  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
+  {
+    return Infinity;
+  }
+  const std::vector<TransferFunction::Piece>& pieces = scene.Transfer->GetPieces();
+  const TransferFunction::Piece& below = pieces[loPiece];
+  const TransferFunction::Piece& above = pieces[hiPiece];
+  const glm::dvec3 colorLo = below.Color + below.ColorSlope * (lo - below.X);
+  const glm::dvec3 colorHi = above.Color + above.ColorSlope * (hi - above.X);
+  glm::dvec3 least = glm::min(colorLo, colorHi), most = glm::max(colorLo, colorHi);
+  double steepest = below.TauSlope;
+  glm::dvec3 steepestColor = glm::abs(below.ColorSlope);
+  // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
+  // from the first sharp knot above it; likewise to hi.
+  double first = sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1) ? lo : Infinity;
+  double last = sharpKnotAt(scene, hiPiece) && sharpKnotAt(scene, hiPiece + 1) ? hi : -Infinity;
+  for (int piece = loPiece + 1; piece <= hiPiece; ++piece)
+  {
+    const TransferFunction::Piece& p = pieces[piece];
+    steepest = std::max(steepest, p.TauSlope);
+    steepestColor = glm::max(steepestColor, glm::abs(p.ColorSlope));
+    least = glm::min(least, p.Color);
+    most = glm::max(most, p.Color);
+    if (sharpKnotAt(scene, piece))
+    {
+      first = std::min(first, p.X);
+      last = p.X;
+    }
+  }
+  const glm::dvec3 range = most - least, change = glm::abs(high.Color - low.Color);
+  const double colorRange = std::max(range.x, std::max(range.y, range.z));
+  const double weighting = 0.5 * colorRange * std::min(0.25 * depth * depth, 2.0) +
+    std::abs(gradientWeight(depth, -std::expm1(-depth))) *
+      std::max(change.x, std::max(change.y, change.z));
+  const double stretch =
+    std::min(1.0, (last - first + 2.0 * deviation) / (high.Scalar - low.Scalar));
+  const double colorSlope = std::max(steepestColor.x, std::max(steepestColor.y, steepestColor.z));
+  return weighting / d +
+    stretch *
+    (std::min(reached, steepest * deviation) +
+      reached * std::min(colorRange, colorSlope * deviation));
+}
+
 // What s may do between the neighbouring samples u and v, a distance d apart at the index points gu
 // and gv, beyond what they show, and the tau it may reach there above theirs. Near sharp knots
 // (only in blocks marked so) the blocks bound how far s may stray: no farther from the chord than
-// Volume::LineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where s may cross
-// a sharp knot between them, the answer is infinity (the step is shortened): even where s runs
-// along the chord the segment's attenuation takes its colour as linear (measured: accepting such
-// pairs where the chord's bound is nought, along an axis within a cell, let 72 of 3,000 random
-// scenes seen along an axis miss epsilon, by up to 15 times). Near onset knots, gentle by
-// definition, s is taken to stray beyond the samples as far as the step's samples vary (\p
-// variation), within the slope bound (measured: within the chord's bound instead, the heads' smooth
-// preset took 20% fewer evaluations, but a random scene's kink of s that the estimates miss, which
-// those charges had kept steps short across, then missed epsilon = 0.001 by 1.4 times), and the tau
-// it may reach there counts whether it lies beyond the knot or past a knot the samples straddle.
-// Beyond a sharp knot tau may fall as well as rise: the samples' tau is what may then go missing.
-// Past a colour knot, within AVR_COLOR_REACH of that reach, the colour may leave the line the
-// samples show while tau does not change: what it emits off that line, at the most tau there, is
-// counted too.
+// Volume::LineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where they
+// straddle a sharp knot, what their segment may be off by is charged too (straddleTau), or, where
+// their run holds too many pieces to look through, the answer is infinity (the step is shortened).
+// Near onset knots, gentle by definition, s is taken to stray beyond the samples as far as the
+// step's samples vary (\p variation), within the slope bound (measured: within the chord's bound
+// instead, the heads' smooth preset took 20% fewer evaluations, but a random scene's kink of s that
+// the estimates miss, which those charges had kept steps short across, then missed epsilon = 0.001
+// by 1.4 times), and the tau it may reach there counts whether it lies beyond the knot or past a
+// knot the samples straddle. Beyond a sharp knot tau may fall as well as rise: the samples' tau is
+// what may then go missing. Past a colour knot, within AVR_COLOR_REACH of that reach, the colour
+// may leave the line the samples show while tau does not change: what it emits off that line, at
+// the most tau there, is counted too.
 double beyond(const TransferFunction& transfer, double hidden, double from, double to,
   int fromPiece, int toPiece, double seen)
 {
@@ -303,7 +376,7 @@ double beyond(const TransferFunction& transfer, double hidden, double from, doub
 }
 
 double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3& direction,
-  double d, double variation, const TransferFunction::Point& u, const glm::dvec3& gu,
+  double d, double depth, double variation, const TransferFunction::Point& u, const glm::dvec3& gu,
   const TransferFunction::Point& v, const glm::dvec3& gv)
 {
   if (u.Piece < 0 || v.Piece < 0)
@@ -319,11 +392,13 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
   }
   const TransferFunction::Point& low = u.Scalar < v.Scalar ? u : v;
   const TransferFunction::Point& high = u.Scalar < v.Scalar ? v : u;
+  const bool straddles =
+    blocks.Sharp && sharpKnotIn(scene, low.Scalar, high.Scalar, low.Piece, high.Piece);
   const BlockRange& block = blocks.Range;
   const double reach = block.MaxSlope * d;
   const double reachLo = std::max(block.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
   const double reachHi = std::min(block.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
-  if (reachLo >= low.Scalar && reachHi <= high.Scalar)
+  if (!straddles && reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
@@ -342,18 +417,24 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
   int fromPiece = low.Piece;
   double to = high.Scalar;
   int toPiece = high.Piece;
+  double straddle = 0.0;
   if (blocks.Sharp)
   {
-    if (sharpKnotIn(scene, low.Scalar, high.Scalar, low.Piece, high.Piece))
-    {
-      return Infinity;
-    }
     // Where s may stray near sharp knots: within the chord's bound too.
     const double deviation = Volume::LineDeviation(block, direction, gu, gv, d);
     const double lo = std::max(reachLo, low.Scalar - deviation);
     const double hi = std::min(reachHi, high.Scalar + deviation);
     const int loPiece = transfer.PieceOf(lo, low.Piece);
     const int hiPiece = transfer.PieceOf(hi, high.Piece);
+    if (straddles)
+    {
+      straddle = straddleTau(scene, d, depth, deviation, transfer.MaxTau(lo, hi, loPiece, hiPiece),
+        low, high, lo, hi, loPiece, hiPiece);
+      if (std::isinf(straddle))
+      {
+        return Infinity;
+      }
+    }
     const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
     const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
     if (under)
@@ -408,12 +489,12 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
     }
   }
   hidden = beyond(transfer, hidden, from, low.Scalar, fromPiece, low.Piece, seen);
-  return beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
+  return straddle + beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
 // reach unseen between each pair of neighbouring samples, over the pair's length.
-double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
+double hiddenLight(const Scene& scene, const Ray& ray, double t, double h, const Step& step,
   const TransferFunction::Point& a, const TransferFunction::Point& m,
   const TransferFunction::Point& b)
 {
@@ -451,8 +532,9 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h,
   }
   const double d = 0.5 * h;
   return d *
-    std::max(hiddenTau(scene, blocks, ray.IndexDirection, d, variation, a, g0, m, gm),
-      hiddenTau(scene, blocks, ray.IndexDirection, d, variation, m, gm, b, g1));
+    std::max(
+      hiddenTau(scene, blocks, ray.IndexDirection, d, step.First.Depth, variation, a, g0, m, gm),
+      hiddenTau(scene, blocks, ray.IndexDirection, d, step.Second.Depth, variation, m, gm, b, g1));
 }
 
 // The step from t to half the floor short of where the chord between the first pair of the
@@ -691,7 +773,7 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
         step.Error = window;
       }
     }
-    const double hidden = hiddenLight(scene, ray, t, hs, a, m, b);
+    const double hidden = hiddenLight(scene, ray, t, hs, step, a, m, b);
     const double endT = T * (1.0 - step.Value.Absorbed);
     const double allowed = earned(budget, ray, t + hs, endT);
     // A step at the floor passes, the ray's last, snapped to its end, within round-off of it.

@@ -61,6 +61,12 @@
 // preset and none more on the other benchmark scenes.
 #define AVR_COLOR_REACH 0.5
 
+// Budget control: two samples that straddle a sharp knot are charged what their segment may be
+// off by (avrBudget.cxx: straddleTau) where their scalar run holds at most this many pieces
+// of the transfer functions past the first (the colour's range over the run is sought piece by
+// piece); across more the step is shortened.
+#define AVR_STRADDLE_PIECES 8
+
 // Budget control: after a step, the next one doubles where what was unspent before it is this
 // many times what it spent.
 #define AVR_GROWTH_MARGIN 4.0

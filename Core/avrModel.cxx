@@ -641,22 +641,22 @@ void TransferFunction::SegmentMeans(
   }
   const double ds = q.Scalar - p.Scalar;
   // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the pieces), the trapezoid rule in s, corrected on one piece by its
-  // leading error term (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs
-  // linearly, ds tau' is u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)),
-  // which is not small where tau curves fast, towards AVR_ALPHA_MAX (measured: epsilon = 1e-6
-  // missed by 2.7 times on a spike's slope just past its peak).
-  if (std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
+  // the offsets into the piece), the trapezoid rule in s, corrected by its leading error term
+  // (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is
+  // u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)), which is not small
+  // where tau curves fast, towards AVR_ALPHA_MAX (measured: epsilon = 1e-6 missed by 2.7 times
+  // on a spike's slope just past its peak). Across knots, which the trapezoid cannot see, the
+  // difference is taken whatever the run (measured: the trapezoid over a run from far into a
+  // piece across knots took an alpha = 1 band's edge for 6% less optical depth than it has,
+  // and missed epsilon = 0.001 by 8.6 times once steps across sharp knots were accepted); it
+  // keeps a relative 1e-16 (in float 6e-8) times the offsets over the run of its digits.
+  if (p.Piece == q.Piece &&
+    std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
   {
-    tau = 0.5 * (p.Tau + q.Tau);
-    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
-    if (p.Piece == q.Piece)
-    {
-      const double u = this->UnitDistance, dTau = q.Tau - p.Tau;
-      tau -= u * dTau * dTau / 12.0;
-      emission -=
-        (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
-    }
+    const double u = this->UnitDistance, dTau = q.Tau - p.Tau;
+    tau = 0.5 * (p.Tau + q.Tau) - u * dTau * dTau / 12.0;
+    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color) -
+      (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
     tau = std::max(tau, 0.0);
     emission = glm::max(emission, glm::dvec3(0.0));
     return;

@@ -97,8 +97,9 @@ void MakePieceBins(const std::vector<float>& starts, ShaderTables& t, std::vecto
     bins.push_back(static_cast<float>(first));
     bins.push_back(half > 0 && next < count ? starts[static_cast<size_t>(next)] : NoPiece);
   }
-  // A search from the last pieces may read up to 2^steps - 1 rows past them.
-  t.PieceRows = std::max(count, 1) + (1 << t.PieceSearchSteps) - 1;
+  // A search from the last pieces may read up to 2^steps - 1 rows past them, the guard one
+  // (whether the knot after the last is sharp: it is none).
+  t.PieceRows = std::max(count, 1) + std::max((1 << t.PieceSearchSteps) - 1, 1);
   t.TransferRows = t.PieceRows + binRows;
 }
 } // namespace
@@ -260,7 +261,12 @@ ShaderTables MakeShaderTables(
     float* row = &t.Transfer[k * ShaderPieceTexels * 4];
     if (k >= pieces.size())
     {
+      // No piece, and no knot: the knot counts of the last piece.
       row[0] = NoPiece;
+      const int lastPiece = static_cast<int>(pieces.size()) - 1;
+      row[16] = float(scene.Index->SharpKnotsThrough(lastPiece));
+      row[17] = float(scene.Index->OnsetKnotsThrough(lastPiece));
+      row[18] = float(scene.Index->ColorKnotsThrough(lastPiece));
       continue;
     }
     const TransferFunction::Piece& p = pieces[k];
@@ -279,6 +285,7 @@ ShaderTables MakeShaderTables(
     {
       row[20 + level] = k < maxTau[level].size() ? static_cast<float>(maxTau[level][k]) : 0.0f;
     }
+    row[ShaderTauSlopeSlot] = static_cast<float>(p.TauSlope * span);
   }
   t.SharpKnots = scene.Index->SharpKnotsThrough(t.PieceCount - 1);
   t.OnsetKnots = scene.Index->OnsetKnotsThrough(t.PieceCount - 1);

@@ -23,6 +23,11 @@ constexpr int ShaderMaxPieceSearchSteps = 12;
 constexpr int ShaderMaxPieces = 1 << ShaderMaxPieceSearchSteps;
 /// Texels per piece in the transfer texture (the layout avrModel.glsl describes).
 constexpr int ShaderPieceTexels = 9;
+/// The float of a piece's texels that holds its steepest |dtau/ds|, the last: after the sparse
+/// table of MaxTau from the sixth texel on, a level for each doubling up to ShaderMaxPieces.
+constexpr int ShaderTauSlopeSlot = 4 * ShaderPieceTexels - 1;
+static_assert(4 * 5 + ShaderMaxPieceSearchSteps + 1 <= ShaderTauSlopeSlot,
+  "the sparse table of MaxTau reaches the slope's float");
 /// Texels per block in the block texture, side by side along x (the layout avrModel.glsl
 /// describes).
 constexpr int ShaderBlockTexels = 2;

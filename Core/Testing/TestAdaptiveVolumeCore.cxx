@@ -218,6 +218,38 @@ void ClosedForms()
       "linear ramp: onset knots only within the field's range (set in at 0.5)", knots, 1);
   }
 
+  // The segment means against a midpoint sum of 10^6 points where a run crosses knots from far
+  // into a long piece (an alpha = 1 band ending in a ramp, opaque from -9.5 on): there the
+  // integrals' difference loses digits, and the trapezoid takes that piece's rest alone. Over
+  // the whole run it was 6% off (an alpha = 1 band's edge missed epsilon by 8.6 times).
+  {
+    const TransferFunction t =
+      MakeTransfer({ { -10.0, 0.0 }, { -9.5, 1.0 }, { 0.5, 1.0 }, { 0.575, 0.0 } },
+        { { -10.0, Blue }, { 1.0, Orange } }, 0.3);
+    double worst = 0.0;
+    for (const auto& run : { std::pair<double, double>{ 0.49, 0.5057 }, { 0.5057, 0.49 },
+           { 0.4995, 0.52 }, { 0.45, 0.5004 } })
+    {
+      double tau;
+      glm::dvec3 emission;
+      t.SegmentMeans(t.At(run.first), t.At(run.second), tau, emission);
+      const int count = 1000000;
+      double sum = 0.0;
+      glm::dvec3 sumEmission(0.0);
+      for (int i = 0; i < count; ++i)
+      {
+        const double x = run.first + (run.second - run.first) * (i + 0.5) / count;
+        sum += t.Tau(x);
+        sumEmission += t.Tau(x) * t.Color(x);
+      }
+      const glm::dvec3 e = glm::abs(emission - sumEmission / double(count));
+      worst = std::max(worst,
+        std::max(std::abs(tau - sum / count), std::max(e.x, std::max(e.y, e.z))) / (sum / count));
+    }
+    Check(
+      worst <= 1e-6, "segment means across knots, far into a piece: relative error", worst, 1e-6);
+  }
+
   // Two slabs (nearest reconstruction): s = 0.2 for x < 31.5, 0.8 beyond;
   // I = C1 (1 - T1) + T1 C2 (1 - T2).
   {
@@ -449,6 +481,35 @@ void HardCases()
       rays.push_back({ glm::dvec3(-3.0 + u(random), 19.5 + 5 * u(random), 19.5 + 5 * u(random)),
         glm::dvec3(1.0, 0.3 * u(random), 0.3 * u(random)) });
     cases.push_back({ "a colour only the field's peaks reach, between samples", v, t, rays });
+  }
+
+  {
+    // Along an axis through a linear field s runs along the chord, and samples that straddle
+    // an opacity step are charged only how attenuation weights the colour across it: here a
+    // colour edge just past the step, in an opacity that takes 0.3 of the light per cell.
+    Volume v =
+      MakeVolume(glm::ivec3(n), zero, one, [n](const glm::dvec3& p) { return p.x / (n - 1); });
+    TransferFunction t =
+      MakeTransfer({ { 0.0, 0.0 }, { 0.5, 0.0 }, { 0.5001, 0.95 }, { 1.0, 0.95 } },
+        { { 0.0, Blue }, { 0.5, Blue }, { 0.52, Orange }, { 1.0, Orange } });
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (int i = 0; i < 20; ++i)
+      rays.push_back({ glm::dvec3(-3.0, 19.5 + 15 * u(random), 19.5 + 15 * u(random)),
+        glm::dvec3(1.0, 0.0, 0.0) });
+    cases.push_back({ "a colour edge past an opacity step, along an axis", v, t, rays });
+  }
+  {
+    // The same, through an alpha = 1 band's far edge, opaque from far below the field's range.
+    Volume v = MakeVolume(
+      glm::ivec3(n), zero, one, [n](const glm::dvec3& p) { return 1.0 - p.x / (n - 1); });
+    TransferFunction t =
+      MakeTransfer({ { -10.0, 0.0 }, { -9.5, 1.0 }, { 0.5, 1.0 }, { 0.575, 0.0 } },
+        { { -10.0, Blue }, { 1.0, Orange } }, 0.3);
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (int i = 0; i < 20; ++i)
+      rays.push_back({ glm::dvec3(-3.0, 19.5 + 15 * u(random), 19.5 + 15 * u(random)),
+        glm::dvec3(1.0, 0.0, 0.0) });
+    cases.push_back({ "an alpha = 1 band's far edge, along an axis", v, t, rays });
   }
 
   for (const Case& c : cases)

@@ -205,29 +205,103 @@ float avrColorBend(avrPoint low, avrPoint high, float s, int piece)
   return max(bend.x, max(bend.y, bend.z));
 }
 
+#if AVR_SHARP_KNOTS
+// Whether the knot at the start of piece is sharp (none past the last piece, whose counts the
+// rows past it hold).
+bool avrSharpKnotAt(int piece)
+{
+  return piece > 0 && avrPieceTexel(piece, 4).x != avrPieceTexel(piece - 1, 4).x;
+}
+
+// What a segment, d long and of optical depth depth, from the sample low to the sample high
+// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
+// tau), where s strays no farther than deviation from the chord, within [lo, hi] (of the
+// pieces loPiece and hiPiece):
+// - Along the chord its means are exact; only the weighting of its colour by attenuation is
+//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
+//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
+//   weighted by tau alone, moved by the gradient term. The weights differ by at most
+//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
+//   so the weighting is off by half the colour's range times that, and by the gradient term.
+// - Off the chord, where it lies within the deviation of the sharp pieces (those between sharp
+//   knots, both of whose ends are sharp), tau and the colour differ from theirs on the chord
+//   by at most their steepest slopes times the deviation, tau by no more than the most tau
+//   there (reached), the colour by no more than its range; elsewhere s keeps to pieces that
+//   are not sharp, as between samples that straddle nothing.
+// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
+float avrStraddleTau(float d, float depth, float deviation, float reached, avrPoint low,
+  avrPoint high, float lo, float hi, int loPiece, int hiPiece)
+{
+  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
+  {
+    return AVR_INFINITY;
+  }
+  vec3 belowSlope = avrPieceTexel(loPiece, 2).rgb;
+  vec3 colorLo = avrPieceTexel(loPiece, 1).rgb + belowSlope * (lo - avrPieceTexel(loPiece, 0).x);
+  vec3 colorHi = avrPieceTexel(hiPiece, 1).rgb +
+    avrPieceTexel(hiPiece, 2).rgb * (hi - avrPieceTexel(hiPiece, 0).x);
+  vec3 least = min(colorLo, colorHi);
+  vec3 most = max(colorLo, colorHi);
+  float steepest = avrPieceTexel(loPiece, 8).w;
+  vec3 steepestColor = abs(belowSlope);
+  // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
+  // from the first sharp knot above it; likewise to hi.
+  float first = avrSharpKnotAt(loPiece) && avrSharpKnotAt(loPiece + 1) ? lo : AVR_INFINITY;
+  float last = avrSharpKnotAt(hiPiece) && avrSharpKnotAt(hiPiece + 1) ? hi : -AVR_INFINITY;
+  for (int k = 1; k <= AVR_STRADDLE_PIECES; ++k)
+  {
+    int piece = loPiece + k;
+    if (piece > hiPiece)
+    {
+      break;
+    }
+    vec3 color = avrPieceTexel(piece, 1).rgb;
+    steepest = max(steepest, avrPieceTexel(piece, 8).w);
+    steepestColor = max(steepestColor, abs(avrPieceTexel(piece, 2).rgb));
+    least = min(least, color);
+    most = max(most, color);
+    if (avrSharpKnotAt(piece))
+    {
+      float x = avrPieceTexel(piece, 0).x;
+      first = min(first, x);
+      last = x;
+    }
+  }
+  vec3 range = most - least;
+  vec3 change = abs(high.Color - low.Color);
+  float colorRange = max(range.x, max(range.y, range.z));
+  float weighting = 0.5 * colorRange * min(0.25 * depth * depth, 2.0) +
+    abs(avrGradientWeight(depth, avrAbsorbed(depth))) * max(change.x, max(change.y, change.z));
+  float stretch = min(1.0, (last - first + 2.0 * deviation) / (high.Scalar - low.Scalar));
+  float colorSlope = max(steepestColor.x, max(steepestColor.y, steepestColor.z));
+  return weighting / d +
+    stretch *
+    (min(reached, steepest * deviation) + reached * min(colorRange, colorSlope * deviation));
+}
+#endif
+
 // What s may do between the neighbouring samples u and v, a distance d apart at the index points gu
 // and gv, beyond what they show, and the tau it may reach there above theirs. Near sharp knots
 // (only in blocks marked so) the blocks bound how far s may stray: no farther from the chord than
-// avrLineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where s may cross a
-// sharp knot between them, the answer is infinity (the step is shortened): even where s runs along
-// the chord the segment's attenuation takes its colour as linear (measured: accepting such pairs
-// where the chord's bound is nought, along an axis within a cell, let 72 of 3,000 random scenes
-// seen along an axis miss epsilon, by up to 15 times). Near onset knots, gentle by definition, s is
-// taken to stray beyond the samples as far as the step's samples vary (variation), within the slope
-// bound (measured: within the chord's bound instead, the heads' smooth preset took 20% fewer
-// evaluations, but a random scene's kink of s that the estimates miss, which those charges had kept
-// steps short across, then missed epsilon = 0.001 by 1.4 times), and the tau it may reach there
-// counts whether it lies beyond the knot or past a knot the samples straddle. Beyond a sharp knot
-// tau may fall as well as rise: the samples' tau is what may then go missing. Past a colour knot,
-// within AVR_COLOR_REACH of that reach, the colour may leave the line the samples show while tau
-// does not change: what it emits off that line, at the most tau there, is counted too.
+// avrLineDeviation, and |s(t) - u| + |s(t) - v| <= MaxSlope d between them. Where they straddle a
+// sharp knot, what their segment may be off by is charged too (avrStraddleTau), or, where their run
+// holds too many pieces to look through, the answer is infinity (the step is shortened). Near onset
+// knots, gentle by definition, s is taken to stray beyond the samples as far as the step's samples
+// vary (variation), within the slope bound (measured: within the chord's bound instead, the heads'
+// smooth preset took 20% fewer evaluations, but a random scene's kink of s that the estimates miss,
+// which those charges had kept steps short across, then missed epsilon = 0.001 by 1.4 times), and
+// the tau it may reach there counts whether it lies beyond the knot or past a knot the samples
+// straddle. Beyond a sharp knot tau may fall as well as rise: the samples' tau is what may then go
+// missing. Past a colour knot, within AVR_COLOR_REACH of that reach, the colour may leave the line
+// the samples show while tau does not change: what it emits off that line, at the most tau there,
+// is counted too.
 float avrBeyond(float hidden, float from, float to, int fromPiece, int toPiece, float seen)
 {
   return from < to ? max(hidden, avrMaxTau(from, to, fromPiece, toPiece) - seen) : hidden;
 }
 
-float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variation, avrPoint u,
-  vec3 gu, avrPoint v, vec3 gv)
+float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, float variation,
+  avrPoint u, vec3 gu, avrPoint v, vec3 gv)
 {
   if (u.Piece < 0 || v.Piece < 0)
   {
@@ -240,10 +314,12 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
 #else
   avrPoint low = u.Scalar < v.Scalar ? u : v;
   avrPoint high = u.Scalar < v.Scalar ? v : u;
+  bool straddles = blocks.Kind >= float(AVR_BLOCK_SHARP) &&
+    avrSharpKnotIn(low.Scalar, high.Scalar, low.Piece, high.Piece);
   float reach = blocks.MaxSlope * d;
   float reachLo = max(blocks.MinScalar, 0.5 * (u.Scalar + v.Scalar - reach));
   float reachHi = min(blocks.MaxScalar, 0.5 * (u.Scalar + v.Scalar + reach));
-  if (reachLo >= low.Scalar && reachHi <= high.Scalar)
+  if (!straddles && reachLo >= low.Scalar && reachHi <= high.Scalar)
   {
     return 0.0; // s cannot leave what the samples show
   }
@@ -260,18 +336,25 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
   int fromPiece = low.Piece;
   float to = high.Scalar;
   int toPiece = high.Piece;
+  float straddle = 0.0;
+#if AVR_SHARP_KNOTS
   if (blocks.Kind >= float(AVR_BLOCK_SHARP))
   {
-    if (avrSharpKnotIn(low.Scalar, high.Scalar, low.Piece, high.Piece))
-    {
-      return AVR_INFINITY;
-    }
     // Where s may stray near sharp knots: within the chord's bound too.
     float deviation = avrLineDeviation(blocks, direction, gu, gv, d);
     float lo = max(reachLo, low.Scalar - deviation);
     float hi = min(reachHi, high.Scalar + deviation);
     int loPiece = avrPieceOf(lo);
     int hiPiece = avrPieceOf(hi);
+    if (straddles)
+    {
+      straddle = avrStraddleTau(d, depth, deviation, avrMaxTau(lo, hi, loPiece, hiPiece), low,
+        high, lo, hi, loPiece, hiPiece);
+      if (straddle >= AVR_INFINITY)
+      {
+        return AVR_INFINITY;
+      }
+    }
     bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
     bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
     if (under)
@@ -291,6 +374,7 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
       hidden = seen;
     }
   }
+#endif
   // The onset's reach (below, above) lies within the slope bound's (reachLo, reachHi): it
   // widens a range only where no sharp knot did.
 #if AVR_ONSET_KNOTS
@@ -321,13 +405,13 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float variatio
   }
 #endif
   hidden = avrBeyond(hidden, from, low.Scalar, fromPiece, low.Piece, seen);
-  return avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
+  return straddle + avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
 #endif
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
 // reach unseen between each pair of neighbouring samples, over the pair's length.
-float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPoint b)
+float avrHiddenLight(avrRay ray, float t, float h, avrStep step, avrPoint a, avrPoint m, avrPoint b)
 {
   // How far s strays beyond samples, estimated from how they differ: their first and second
   // differences.
@@ -370,8 +454,9 @@ float avrHiddenLight(avrRay ray, float t, float h, avrPoint a, avrPoint m, avrPo
     return 0.0;
   }
   float d = 0.5 * h;
-  float hidden = max(avrHiddenTau(blocks, ray.IndexDirection, d, variation, a, g0, m, gm),
-    avrHiddenTau(blocks, ray.IndexDirection, d, variation, m, gm, b, g1));
+  float hidden =
+    max(avrHiddenTau(blocks, ray.IndexDirection, d, step.First.Depth, variation, a, g0, m, gm),
+      avrHiddenTau(blocks, ray.IndexDirection, d, step.Second.Depth, variation, m, gm, b, g1));
   return hidden >= AVR_INFINITY ? AVR_INFINITY : d * hidden;
 }
 
@@ -585,7 +670,7 @@ avrRayResult avrIntegrateBudget(avrRay ray)
         step.Error = window;
       }
     }
-    float hidden = avrHiddenLight(ray, t, hs, a, m, b);
+    float hidden = avrHiddenLight(ray, t, hs, step, a, m, b);
     float endT = T * (1.0 - step.Value.Absorbed);
     float allowed = avrEarned(budget, ray, t + hs, endT);
     // A step at the floor passes, the ray's last, snapped to its end, within round-off of it.

@@ -76,11 +76,11 @@ uniform vec3 avr_wholeMax;
 uniform sampler3D avr_blocks;
 uniform vec3 avr_blockCount;
 // The transfer functions' pieces, a row each (avr::TransferFunction::Piece, in table
-// coordinates; rows past the last hold X = 1e30):
+// coordinates; rows past the last, at least one, hold X = 1e30 and the last's knot counts):
 //   0: X, Alpha, Slope, Tau        1: Color, TauBefore      2: ColorSlope, EndTau
 //   3: EmissionBefore, MaxTau      4: sharp, onset and colour knots through the piece, and the
 //                                     last sharp knot at or below its start (SceneIndex)
-//   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel.
+//   5, 6, 7, 8: the sparse table of MaxTau, four levels a texel; 8.w: TauSlope.
 // From row avr_binRow on, per bin of the equal bins of [0, 1] and the pieces' starts, its
 // first piece and the start of the piece 2^(AVR_PIECE_SEARCH_STEPS - 1) on, two bins a texel,
 // AVR_PIECE_TEXELS texels a row (avr::ShaderPieceBinsPerPiece). The bin of s is
@@ -412,22 +412,19 @@ void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
   }
   float ds = q.Scalar - p.Scalar;
   // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the pieces), the trapezoid rule in s, corrected on one piece by its
-  // leading error term (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs
-  // linearly, ds tau' is u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)),
-  // which is not small where tau curves fast, towards AVR_ALPHA_MAX.
-  if (abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
+  // the offsets into the piece), the trapezoid rule in s, corrected by its leading error term
+  // (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is
+  // u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)), which is not small
+  // where tau curves fast, towards AVR_ALPHA_MAX. Across knots, which the trapezoid cannot
+  // see, the difference is taken whatever the run; it keeps a relative 6e-8 times the offsets
+  // over the run of its digits.
+  if (p.Piece == q.Piece && abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
   {
-    tau = 0.5 * (p.Tau + q.Tau);
-    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color);
-    if (p.Piece == q.Piece)
-    {
-      float u = avr_unitDistance;
-      float dTau = q.Tau - p.Tau;
-      tau -= u * dTau * dTau / 12.0;
-      emission -=
-        (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
-    }
+    float u = avr_unitDistance;
+    float dTau = q.Tau - p.Tau;
+    tau = 0.5 * (p.Tau + q.Tau) - u * dTau * dTau / 12.0;
+    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color) -
+      (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
     tau = max(tau, 0.0);
     emission = max(emission, vec3(0.0));
     return;
