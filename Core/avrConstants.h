@@ -64,7 +64,8 @@
 // Budget control: two samples that straddle a sharp knot are charged what their segment may be
 // off by (avrBudget.cxx: straddleTau) where their scalar run holds at most this many pieces
 // of the transfer functions past the first (the colour's range over the run is sought piece by
-// piece); across more the step is shortened.
+// piece); across more the step is shortened. Measured: at 2 the benchmark's sharp scenes took
+// 2% more evaluations (ch2betterBand 10%); at 32 the same as at 8.
 #define AVR_STRADDLE_PIECES 8
 
 // Budget control: after a step, the next one doubles where what was unspent before it is this
