@@ -263,6 +263,13 @@ bool colorKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPi
     scene.Index->ColorKnotsThrough(hiPiece) != scene.Index->ColorKnotsThrough(loPiece);
 }
 
+// The colour at the scalar s of the piece \p piece.
+glm::dvec3 colorOnPiece(const TransferFunction& transfer, int piece, double s)
+{
+  const TransferFunction::Piece& at = transfer.GetPieces()[piece];
+  return at.Color + at.ColorSlope * (s - at.X);
+}
+
 // How far the colour at the scalar s, of the piece \p piece, lies from the line through the
 // colours of the samples low and high (their piece's line where their scalars are one): the
 // largest channel. Over the samples' run the segment integrates the colour exactly; past it
@@ -270,12 +277,11 @@ bool colorKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPi
 double colorBend(const TransferFunction& transfer, const TransferFunction::Point& low,
   const TransferFunction::Point& high, double s, int piece)
 {
-  const TransferFunction::Piece& at = transfer.GetPieces()[piece];
   const double run = high.Scalar - low.Scalar;
   const glm::dvec3 slope =
     run > 0.0 ? (high.Color - low.Color) / run : transfer.GetPieces()[high.Piece].ColorSlope;
   const glm::dvec3 bend =
-    glm::abs(at.Color + at.ColorSlope * (s - at.X) - high.Color - slope * (s - high.Scalar));
+    glm::abs(colorOnPiece(transfer, piece, s) - high.Color - slope * (s - high.Scalar));
   return std::max(bend.x, std::max(bend.y, bend.z));
 }
 
@@ -315,13 +321,11 @@ double straddleTau(const Scene& scene, double d, double depth, double deviation,
     return Infinity;
   }
   const std::vector<TransferFunction::Piece>& pieces = scene.Transfer->GetPieces();
-  const TransferFunction::Piece& below = pieces[loPiece];
-  const TransferFunction::Piece& above = pieces[hiPiece];
-  const glm::dvec3 colorLo = below.Color + below.ColorSlope * (lo - below.X);
-  const glm::dvec3 colorHi = above.Color + above.ColorSlope * (hi - above.X);
+  const glm::dvec3 colorLo = colorOnPiece(*scene.Transfer, loPiece, lo);
+  const glm::dvec3 colorHi = colorOnPiece(*scene.Transfer, hiPiece, hi);
   glm::dvec3 least = glm::min(colorLo, colorHi), most = glm::max(colorLo, colorHi);
-  double steepest = below.TauSlope;
-  glm::dvec3 steepestColor = glm::abs(below.ColorSlope);
+  double steepest = pieces[loPiece].TauSlope;
+  glm::dvec3 steepestColor = glm::abs(pieces[loPiece].ColorSlope);
   // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
   // from the first sharp knot above it; likewise to hi.
   double first = sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1) ? lo : Infinity;

@@ -192,6 +192,13 @@ bool avrColorKnotIn(float lo, float hi, int loPiece, int hiPiece)
   return lo < hi && avrPieceTexel(hiPiece, 4).z != avrPieceTexel(loPiece, 4).z;
 }
 
+// The colour at the scalar s of the piece piece.
+vec3 avrColorOnPiece(int piece, float s)
+{
+  return avrPieceTexel(piece, 1).rgb +
+    avrPieceTexel(piece, 2).rgb * (s - avrPieceTexel(piece, 0).x);
+}
+
 // How far the colour at the scalar s, of the piece piece, lies from the line through the
 // colours of the samples low and high (their piece's line where their scalars are one): the
 // largest channel. Over the samples' run the segment integrates the colour exactly; past it
@@ -200,8 +207,7 @@ float avrColorBend(avrPoint low, avrPoint high, float s, int piece)
 {
   float run = high.Scalar - low.Scalar;
   vec3 slope = run > 0.0 ? (high.Color - low.Color) / run : avrPieceTexel(high.Piece, 2).rgb;
-  vec3 at = avrPieceTexel(piece, 1).rgb + avrPieceTexel(piece, 2).rgb * (s - avrPieceTexel(piece, 0).x);
-  vec3 bend = abs(at - high.Color - slope * (s - high.Scalar));
+  vec3 bend = abs(avrColorOnPiece(piece, s) - high.Color - slope * (s - high.Scalar));
   return max(bend.x, max(bend.y, bend.z));
 }
 
@@ -236,14 +242,12 @@ float avrStraddleTau(float d, float depth, float deviation, float reached, avrPo
   {
     return AVR_INFINITY;
   }
-  vec3 belowSlope = avrPieceTexel(loPiece, 2).rgb;
-  vec3 colorLo = avrPieceTexel(loPiece, 1).rgb + belowSlope * (lo - avrPieceTexel(loPiece, 0).x);
-  vec3 colorHi = avrPieceTexel(hiPiece, 1).rgb +
-    avrPieceTexel(hiPiece, 2).rgb * (hi - avrPieceTexel(hiPiece, 0).x);
+  vec3 colorLo = avrColorOnPiece(loPiece, lo);
+  vec3 colorHi = avrColorOnPiece(hiPiece, hi);
   vec3 least = min(colorLo, colorHi);
   vec3 most = max(colorLo, colorHi);
   float steepest = avrPieceTexel(loPiece, 8).w;
-  vec3 steepestColor = abs(belowSlope);
+  vec3 steepestColor = abs(avrPieceTexel(loPiece, 2).rgb);
   // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
   // from the first sharp knot above it; likewise to hi.
   float first = avrSharpKnotAt(loPiece) && avrSharpKnotAt(loPiece + 1) ? lo : AVR_INFINITY;
@@ -411,7 +415,8 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, f
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
 // reach unseen between each pair of neighbouring samples, over the pair's length.
-float avrHiddenLight(avrRay ray, float t, float h, avrStep step, avrPoint a, avrPoint m, avrPoint b)
+float avrHiddenLight(
+  avrRay ray, float t, float h, avrStep step, avrPoint a, avrPoint m, avrPoint b)
 {
   // How far s strays beyond samples, estimated from how they differ: their first and second
   // differences.
