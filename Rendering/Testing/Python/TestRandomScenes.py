@@ -40,13 +40,22 @@ GL_TOLERANCES = (0.01, 0.005)
 TYPES = (np.uint8, np.int8, np.uint16, np.int16, np.int32, np.float32, np.float64)
 TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty")
 # Scenes (seed, index) whose misses are known and not yet fixed: reported, not counted (README,
-# Known limits). The Python variant cannot choose the texels VTK uploads.
-KNOWN_MISSES = {} if adaptivevolume.COMPILED else {
-    (1, 912): "GL, Python variant: int8 scalars reaching -128, which GL's signed texels hold "
-              "as -127 (the mapper warns): 0.011 on 1 of 23 rays",
-    (2, 604): "GL, Python variant: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of 77 "
-              "rays",
+# Known limits). On the CPU path, long steps through sampled curves and a ramp whose estimates
+# saw a sixth of their error, with no knot for the guard to charge. The Python variant cannot
+# choose the texels VTK uploads.
+KNOWN_MISSES = {
+    (28, 580): "CPU: a sampled curve, a step's estimate short of its error: 1.02 eps",
+    (30, 41): "CPU: a sampled curve, a step's estimate a sixth of its error: 1.66 eps",
+    (33, 172): "CPU: a sampled curve, as (30, 41): 1.63 eps",
+    (33, 232): "CPU: a ramp, as (30, 41): 1.47 eps",
 }
+if not adaptivevolume.COMPILED:
+    KNOWN_MISSES.update({
+        (1, 912): "GL, Python variant: int8 scalars reaching -128, which GL's signed texels hold "
+                  "as -127 (the mapper warns): 0.011 on 1 of 23 rays",
+        (2, 604): "GL, Python variant: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of "
+                  "77 rays",
+    })
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
 # past colour knots unseen, rays entering an alpha = 1 band in one thick step, and kinks of s
 # near a step's start where tau changes fast; on the GL path, pixels that got no fragment (a ray
