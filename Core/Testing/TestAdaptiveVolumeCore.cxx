@@ -126,6 +126,14 @@ std::string Label(const char* what, Method m, double eps)
 const glm::dvec3 Blue(0.2, 0.4, 1.0);
 const glm::dvec3 Orange(1.0, 0.6, 0.2);
 
+// An alpha = 1 band opaque from far below [0, 1], ending in a ramp at 0.5 .. 0.575, its colour
+// one piece over the range: a run across its edge lies far into a long piece.
+TransferFunction FarBandEdge()
+{
+  return MakeTransfer({ { -10.0, 0.0 }, { -9.5, 1.0 }, { 0.5, 1.0 }, { 0.575, 0.0 } },
+    { { -10.0, Blue }, { 1.0, Orange } }, 0.3);
+}
+
 //------------------------------------------------------------------------------
 // Closed forms: each method within its stated error (the reference 1e-7, the budget control
 // epsilon; the Riemann sum is exact on constant pieces).
@@ -223,9 +231,7 @@ void ClosedForms()
   // integrals' difference loses digits, and the trapezoid takes that piece's rest alone. Over
   // the whole run it was 6% off (an alpha = 1 band's edge missed epsilon by 8.6 times).
   {
-    const TransferFunction t =
-      MakeTransfer({ { -10.0, 0.0 }, { -9.5, 1.0 }, { 0.5, 1.0 }, { 0.575, 0.0 } },
-        { { -10.0, Blue }, { 1.0, Orange } }, 0.3);
+    const TransferFunction t = FarBandEdge();
     double worst = 0.0;
     for (const auto& run : { std::pair<double, double>{ 0.49, 0.5057 }, { 0.5057, 0.49 },
            { 0.4995, 0.52 }, { 0.45, 0.5004 } })
@@ -408,6 +414,14 @@ void HardCases()
     }
     return rays;
   };
+  // Rays down the x axis, at random y and z over the grid's middle half.
+  auto alongX = [&](int count) {
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
+    for (int i = 0; i < count; ++i)
+      rays.push_back({ glm::dvec3(-3.0, 19.5 + 15 * u(random), 19.5 + 15 * u(random)),
+        glm::dvec3(1.0, 0.0, 0.0) });
+    return rays;
+  };
 
   const glm::dvec3 zero(0.0), one(1.0);
   {
@@ -492,24 +506,14 @@ void HardCases()
     TransferFunction t =
       MakeTransfer({ { 0.0, 0.0 }, { 0.5, 0.0 }, { 0.5001, 0.95 }, { 1.0, 0.95 } },
         { { 0.0, Blue }, { 0.5, Blue }, { 0.52, Orange }, { 1.0, Orange } });
-    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
-    for (int i = 0; i < 20; ++i)
-      rays.push_back({ glm::dvec3(-3.0, 19.5 + 15 * u(random), 19.5 + 15 * u(random)),
-        glm::dvec3(1.0, 0.0, 0.0) });
-    cases.push_back({ "a colour edge past an opacity step, along an axis", v, t, rays });
+    cases.push_back({ "a colour edge past an opacity step, along an axis", v, t, alongX(20) });
   }
   {
     // The same, through an alpha = 1 band's far edge, opaque from far below the field's range.
     Volume v = MakeVolume(
       glm::ivec3(n), zero, one, [n](const glm::dvec3& p) { return 1.0 - p.x / (n - 1); });
-    TransferFunction t =
-      MakeTransfer({ { -10.0, 0.0 }, { -9.5, 1.0 }, { 0.5, 1.0 }, { 0.575, 0.0 } },
-        { { -10.0, Blue }, { 1.0, Orange } }, 0.3);
-    std::vector<std::pair<glm::dvec3, glm::dvec3>> rays;
-    for (int i = 0; i < 20; ++i)
-      rays.push_back({ glm::dvec3(-3.0, 19.5 + 15 * u(random), 19.5 + 15 * u(random)),
-        glm::dvec3(1.0, 0.0, 0.0) });
-    cases.push_back({ "an alpha = 1 band's far edge, along an axis", v, t, rays });
+    cases.push_back(
+      { "an alpha = 1 band's far edge, along an axis", v, FarBandEdge(), alongX(20) });
   }
 
   for (const Case& c : cases)
