@@ -215,8 +215,12 @@ struct StepBlocks
 StepBlocks stepBlocks(const Scene& scene, const glm::dvec3& lo, const glm::dvec3& hi)
 {
   const glm::ivec3 last = scene.Field->GetBlockCount() - 1;
-  glm::ivec3 b0 = glm::ivec3(glm::floor(lo / double(AVR_BLOCK_CELLS)));
-  glm::ivec3 b1 = glm::ivec3(glm::floor(hi / double(AVR_BLOCK_CELLS)));
+  auto blockOf = [](const glm::dvec3& g) {
+    const glm::dvec3 c = g / double(AVR_BLOCK_CELLS);
+    return glm::ivec3(FloorOf(c.x), FloorOf(c.y), FloorOf(c.z));
+  };
+  glm::ivec3 b0 = blockOf(lo);
+  glm::ivec3 b1 = blockOf(hi);
   if (glm::any(glm::greaterThan(b1 - b0, glm::ivec3(1))))
   {
     return StepBlocks{ Unbounded, true };
@@ -529,7 +533,24 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h, const
   const double above = high.Scalar + variation;
   const int belowPiece = scene.Transfer->PieceOf(below, low.Piece);
   const int abovePiece = scene.Transfer->PieceOf(above, high.Piece);
-  if (!undefined && !blocks.Sharp && !onsetKnotIn(scene, below, above, belowPiece, abovePiece) &&
+  // Near sharp knots s keeps within the chord's bound of the samples' run, which holds each
+  // pair's (their lengths are the step's halves, the cell faces they cross the step's at most):
+  // where no sharp knot lies there either, no pair straddles one or may reach one unseen. (It
+  // decides nothing the pairs' tests would not: the GLSL leaves it out, as on llvmpipe its
+  // code cost the sharp scenes' frames 2-4% more than it saved; on the CPU it saves 1-9%.)
+  bool sharpReach = blocks.Sharp;
+  if (sharpReach && !undefined)
+  {
+    const double deviation =
+      Volume::LineDeviation(blocks.Range, ray.IndexDirection, g0, g1, 0.5 * h);
+    const double lo =
+      std::min(low.Scalar, std::max(blocks.Range.MinScalar, low.Scalar - deviation));
+    const double hi =
+      std::max(high.Scalar, std::min(blocks.Range.MaxScalar, high.Scalar + deviation));
+    sharpReach = sharpKnotIn(scene, lo, hi, scene.Transfer->PieceOf(lo, low.Piece),
+      scene.Transfer->PieceOf(hi, high.Piece));
+  }
+  if (!undefined && !sharpReach && !onsetKnotIn(scene, below, above, belowPiece, abovePiece) &&
     !colorKnotIn(scene, below, above, belowPiece, abovePiece))
   {
     return 0.0;
@@ -581,7 +602,7 @@ double emptyBlockExit(const Scene& scene, const Ray& ray, double t)
   {
     // On a block face, the block ahead is the one the ray enters.
     const double c = g[k] / size;
-    b[k] = d[k] < 0.0 ? static_cast<int>(std::ceil(c)) - 1 : static_cast<int>(std::floor(c));
+    b[k] = static_cast<int>(d[k] < 0.0 ? -FloorOf(-c) - 1.0 : FloorOf(c));
     b[k] = std::min(std::max(b[k], 0), scene.Field->GetBlockCount()[k] - 1);
   }
   if (scene.Index->GetBlockKind(b) != AVR_BLOCK_EMPTY)
@@ -613,7 +634,7 @@ double nextCellBoundary(const Volume& field, const Ray& ray, double t)
     {
       continue;
     }
-    const double plane = d > 0.0 ? std::floor(g[k] + 0.5) + 0.5 : std::ceil(g[k] - 0.5) - 0.5;
+    const double plane = d > 0.0 ? FloorOf(g[k] + 0.5) + 0.5 : -FloorOf(0.5 - g[k]) - 0.5;
     next = std::min(next, t + (plane - g[k]) / d);
   }
   return next;
@@ -705,7 +726,8 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
   Segment lastSecond{};
   double lastHalf = 0.0;
   bool haveLast = false;
-  bool clear = true; // the last step absorbed nothing: the block ahead may be empty
+  bool clear = true;    // the last step absorbed nothing: the block ahead may be empty
+  bool refused = false; // the last step tried was refused
   while (ray.T1 - t > roundOff && T >= stopT)
   {
     if (result.Steps >= settings.MaxStepsPerRay)
@@ -794,6 +816,7 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
       h = to < 0.5 * hs ? to : std::max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;
+      refused = true;
       continue;
     }
     const double unspent = allowed - spent.Total();
@@ -820,11 +843,15 @@ RayResult IntegrateBudget(const Scene& scene, const Ray& ray, const Settings& se
     haveB = false;
     clear = a.Tau == 0.0 && m.Tau == 0.0 && step.Value.Depth == 0.0;
     // Doubling a second-order step multiplies its error by about eight: tried where what was
-    // unspent before this step is AVR_GROWTH_MARGIN times what it spent.
-    if (AVR_GROWTH_MARGIN * (spent.Total() - before) <= unspent)
+    // unspent before this step is AVR_GROWTH_MARGIN times what it spent, but not right after a
+    // refusal, whose cause (mostly a knot the guard sees within reach) lies ahead still
+    // (measured: half the doublings were refused, and the benchmark's scenes took 2-9% fewer
+    // evaluations, their sharp ones 12-14% less time, without them).
+    if (!refused && AVR_GROWTH_MARGIN * (spent.Total() - before) <= unspent)
     {
       h = std::min(2.0 * hs, maxStep);
     }
+    refused = false;
   }
   result.ErrorEstimate = spent.Total() + overrun;
   if (ray.T1 - t > roundOff)

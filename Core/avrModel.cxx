@@ -251,7 +251,7 @@ double Volume::SampleIn(const T* values, const glm::dvec3& index) const
     const double g = std::min(std::max(index[k], 0.0), double(this->Dims[k] - 1));
     if (this->Nearest)
     {
-      i0[k] = i1[k] = static_cast<int>(std::floor(g + 0.5));
+      i0[k] = i1[k] = static_cast<int>(FloorOf(g + 0.5));
       f[k] = 0.0;
       continue;
     }
@@ -282,7 +282,7 @@ double Volume::LineDeviation(const BlockRange& blocks, const glm::dvec3& directi
   double deviation = 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0;
   for (int k = 0; k < 3; ++k)
   {
-    const double faces = std::abs(std::floor(to[k]) - std::floor(from[k]));
+    const double faces = std::abs(FloorOf(to[k]) - FloorOf(from[k]));
     if (faces > 0.0)
     {
       deviation += faces * blocks.MaxKink[k] * w[k] * d / 4.0;
@@ -640,36 +640,72 @@ void TransferFunction::SegmentMeans(
     return;
   }
   const double ds = q.Scalar - p.Scalar;
-  // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the piece), the trapezoid rule in s, corrected by its leading error term
-  // (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is
-  // u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)), which is not small
-  // where tau curves fast, towards AVR_ALPHA_MAX (measured: epsilon = 1e-6 missed by 2.7 times
-  // on a spike's slope just past its peak). Across knots, which the trapezoid cannot see, the
-  // difference is taken whatever the run (measured: the trapezoid over a run from far into a
-  // piece across knots took an alpha = 1 band's edge for 6% less optical depth than it has,
-  // and missed epsilon = 0.001 by 8.6 times once steps across sharp knots were accepted); it
-  // keeps a relative 1e-16 (in float 6e-8) times the offsets over the run of its digits.
-  if (p.Piece == q.Piece &&
-    std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
+  // The integrals grow with the offsets into the pieces: where a run is within
+  // AVR_MEANS_FALLBACK of them, their difference would lose the digits the quotient divides
+  // by, and the trapezoid rule in s takes the run instead (TrapezoidMeans).
+  if (p.Piece == q.Piece)
   {
-    const double u = this->UnitDistance, dTau = q.Tau - p.Tau;
-    tau = 0.5 * (p.Tau + q.Tau) - u * dTau * dTau / 12.0;
-    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color) -
-      (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
+    if (std::abs(ds) <= AVR_MEANS_FALLBACK * std::max(std::abs(p.Offset), std::abs(q.Offset)))
+    {
+      this->TrapezoidMeans(p.Tau, p.Color, q.Tau, q.Color, tau, emission);
+    }
+    else
+    {
+      tau = (q.TauIntegral - p.TauIntegral) / ds;
+      emission = (q.EmissionIntegral - p.EmissionIntegral) / ds;
+    }
     tau = std::max(tau, 0.0);
     emission = glm::max(emission, glm::dvec3(0.0));
     return;
   }
-  double dTau = q.TauIntegral - p.TauIntegral;
-  glm::dvec3 dEmission = q.EmissionIntegral - p.EmissionIntegral;
-  if (p.Piece != q.Piece)
+  // Across knots, which the trapezoid cannot see (measured: over a run from far into a piece
+  // across knots it took an alpha = 1 band's edge for 6% less optical depth than it has, and
+  // missed epsilon = 0.001 by 8.6 times once steps across sharp knots were accepted): the rest
+  // of the lower end's piece, the pieces between whole, and the higher end's from its start.
+  // The rest is its piece's integral less the lower end's, which loses the digits the offset
+  // has over the rest: where the rest is within AVR_MEANS_FALLBACK of the offset, the trapezoid
+  // rule takes it (measured: taken as the difference, s nearly still at a knot far into a piece
+  // made four random scenes of 12,000 miss epsilon, by up to 5.2 times).
+  const Point& lo = ds > 0.0 ? p : q;
+  const Point& hi = ds > 0.0 ? q : p;
+  const Piece& piece = this->Pieces[lo.Piece];
+  const Piece& next = this->Pieces[lo.Piece + 1];
+  const double rest = next.X - lo.Scalar;
+  double restTau;
+  glm::dvec3 restEmission;
+  if (rest <= AVR_MEANS_FALLBACK * std::abs(lo.Offset))
   {
-    dTau += this->Pieces[q.Piece].TauBefore - this->Pieces[p.Piece].TauBefore;
-    dEmission += this->Pieces[q.Piece].EmissionBefore - this->Pieces[p.Piece].EmissionBefore;
+    this->TrapezoidMeans(lo.Tau, lo.Color, piece.EndTau,
+      piece.Color + piece.ColorSlope * (next.X - piece.X), restTau, restEmission);
+    restTau *= rest;
+    restEmission *= rest;
   }
-  tau = std::max(dTau / ds, 0.0);
-  emission = glm::max(dEmission / ds, glm::dvec3(0.0));
+  else
+  {
+    restTau = next.TauBefore - piece.TauBefore - lo.TauIntegral;
+    restEmission = next.EmissionBefore - piece.EmissionBefore - lo.EmissionIntegral;
+  }
+  const Piece& last = this->Pieces[hi.Piece];
+  tau =
+    std::max((restTau + (last.TauBefore - next.TauBefore) + hi.TauIntegral) / std::abs(ds), 0.0);
+  emission =
+    glm::max((restEmission + (last.EmissionBefore - next.EmissionBefore) + hi.EmissionIntegral) /
+        std::abs(ds),
+      glm::dvec3(0.0));
+}
+
+//------------------------------------------------------------------------------
+void TransferFunction::TrapezoidMeans(double tauP, const glm::dvec3& colorP, double tauQ,
+  const glm::dvec3& colorQ, double& tau, glm::dvec3& emission) const
+{
+  // Corrected by its leading error term (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where
+  // 1 - alpha runs linearly, ds tau' is u dtau^2 at either end to first order, with dtau =
+  // tau(q) - tau(p)), which is not small where tau curves fast, towards AVR_ALPHA_MAX
+  // (measured: epsilon = 1e-6 missed by 2.7 times on a spike's slope just past its peak).
+  const double u = this->UnitDistance, dTau = tauQ - tauP;
+  tau = 0.5 * (tauP + tauQ) - u * dTau * dTau / 12.0;
+  emission = 0.5 * (tauP * colorP + tauQ * colorQ) -
+    (2.0 * dTau * (colorQ - colorP) + 0.5 * u * dTau * dTau * (colorP + colorQ)) / 12.0;
 }
 
 //------------------------------------------------------------------------------

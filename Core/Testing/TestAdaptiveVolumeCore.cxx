@@ -229,12 +229,15 @@ void ClosedForms()
   // The segment means against a midpoint sum of 10^6 points where a run crosses knots from far
   // into a long piece (an alpha = 1 band ending in a ramp, opaque from -9.5 on): there the
   // integrals' difference loses digits, and the trapezoid takes that piece's rest alone. Over
-  // the whole run it was 6% off (an alpha = 1 band's edge missed epsilon by 8.6 times).
+  // the whole run it was 6% off (an alpha = 1 band's edge missed epsilon by 8.6 times); the
+  // difference over the whole run, 1.3e-3 off on the runs 1e-12 long that start 1e-13 short of
+  // the knot (random scenes where s stood nearly still at a knot missed epsilon by 5.2 times).
   {
     const TransferFunction t = FarBandEdge();
     double worst = 0.0;
-    for (const auto& run : { std::pair<double, double>{ 0.49, 0.5057 }, { 0.5057, 0.49 },
-           { 0.4995, 0.52 }, { 0.45, 0.5004 } })
+    for (const auto& run :
+      { std::pair<double, double>{ 0.49, 0.5057 }, { 0.5057, 0.49 }, { 0.4995, 0.52 },
+        { 0.45, 0.5004 }, { 0.5 - 1e-13, 0.5 + 1e-12 }, { 0.5 + 1e-12, 0.5 - 1e-13 } })
     {
       double tau;
       glm::dvec3 emission;

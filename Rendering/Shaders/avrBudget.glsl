@@ -603,7 +603,8 @@ avrRayResult avrIntegrateBudget(avrRay ray)
   avrSegment lastSecond = avrSegment(0.0, vec3(0.0), 0.0, 0.0, vec3(0.0));
   float lastHalf = 0.0;
   bool haveLast = false;
-  bool clear = true; // the last step absorbed nothing: the block ahead may be empty
+  bool clear = true;    // the last step absorbed nothing: the block ahead may be empty
+  bool refused = false; // the last step tried was refused
   while (ray.T1 - t > roundOff && T >= stopT)
   {
     if (result.Steps >= avr_maxStepsPerRay)
@@ -695,6 +696,7 @@ avrRayResult avrIntegrateBudget(avrRay ray)
       h = to < 0.5 * hs ? to : max(0.5 * hs, clampAt);
       b = m;
       haveB = h == 0.5 * hs;
+      refused = true;
       continue;
     }
     float unspent = allowed - avrTotal(spent);
@@ -721,11 +723,13 @@ avrRayResult avrIntegrateBudget(avrRay ray)
     haveB = false;
     clear = a.Tau == 0.0 && m.Tau == 0.0 && step.Value.Depth == 0.0;
     // Doubling a second-order step multiplies its error by about eight: tried where what was
-    // unspent before this step is AVR_GROWTH_MARGIN times what it spent.
-    if (AVR_GROWTH_MARGIN * (avrTotal(spent) - before) <= unspent)
+    // unspent before this step is AVR_GROWTH_MARGIN times what it spent, but not right after a
+    // refusal, whose cause (mostly a knot the guard sees within reach) lies ahead still.
+    if (!refused && AVR_GROWTH_MARGIN * (avrTotal(spent) - before) <= unspent)
     {
       h = min(2.0 * hs, maxStep);
     }
+    refused = false;
   }
   result.ErrorEstimate = avrTotal(spent) + overrun;
   if (ray.T1 - t > roundOff)

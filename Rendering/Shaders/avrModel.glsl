@@ -399,6 +399,20 @@ avrPoint avrTransferAt(float s)
   return p;
 }
 
+// The means of tau and C tau over a run within one piece from tau and C at its ends: the
+// trapezoid rule in s, corrected by its leading error term (Euler-Maclaurin, -ds (f'(q) -
+// f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is u dtau^2 at either end to first order,
+// with dtau = tau(q) - tau(p)), which is not small where tau curves fast, towards AVR_ALPHA_MAX.
+void avrTrapezoidMeans(
+  float tauP, vec3 colorP, float tauQ, vec3 colorQ, out float tau, out vec3 emission)
+{
+  float u = avr_unitDistance;
+  float dTau = tauQ - tauP;
+  tau = 0.5 * (tauP + tauQ) - u * dTau * dTau / 12.0;
+  emission = 0.5 * (tauP * colorP + tauQ * colorQ) -
+    (2.0 * dTau * (colorQ - colorP) + 0.5 * u * dTau * dTau * (colorP + colorQ)) / 12.0;
+}
+
 // The means of tau and of C tau over the scalars from p to q: what a segment of a ray along
 // which s runs linearly from p to q absorbs and emits per unit length.
 void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
@@ -411,35 +425,55 @@ void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
     return;
   }
   float ds = q.Scalar - p.Scalar;
-  // Where the difference quotient would lose the digits it divides by (the integrals grow with
-  // the offsets into the piece), the trapezoid rule in s, corrected by its leading error term
-  // (Euler-Maclaurin, -ds (f'(q) - f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is
-  // u dtau^2 at either end to first order, with dtau = tau(q) - tau(p)), which is not small
-  // where tau curves fast, towards AVR_ALPHA_MAX. Across knots, which the trapezoid cannot
-  // see, the difference is taken whatever the run; it keeps a relative 6e-8 times the offsets
-  // over the run of its digits.
-  if (p.Piece == q.Piece && abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
+  // The integrals grow with the offsets into the pieces: where a run is within
+  // AVR_MEANS_FALLBACK of them, their difference would lose the digits the quotient divides
+  // by, and the trapezoid rule in s takes the run instead (avrTrapezoidMeans).
+  if (p.Piece == q.Piece)
   {
-    float u = avr_unitDistance;
-    float dTau = q.Tau - p.Tau;
-    tau = 0.5 * (p.Tau + q.Tau) - u * dTau * dTau / 12.0;
-    emission = 0.5 * (p.Tau * p.Color + q.Tau * q.Color) -
-      (2.0 * dTau * (q.Color - p.Color) + 0.5 * u * dTau * dTau * (p.Color + q.Color)) / 12.0;
+    if (abs(ds) <= AVR_MEANS_FALLBACK * max(abs(p.Offset), abs(q.Offset)))
+    {
+      avrTrapezoidMeans(p.Tau, p.Color, q.Tau, q.Color, tau, emission);
+    }
+    else
+    {
+      tau = (q.TauIntegral - p.TauIntegral) / ds;
+      emission = (q.EmissionIntegral - p.EmissionIntegral) / ds;
+    }
     tau = max(tau, 0.0);
     emission = max(emission, vec3(0.0));
     return;
   }
-  float dTau = q.TauIntegral - p.TauIntegral;
-  vec3 dEmission = q.EmissionIntegral - p.EmissionIntegral;
-  if (p.Piece != q.Piece)
+  // Across knots, which the trapezoid cannot see: the rest of the lower end's piece, the
+  // pieces between whole, and the higher end's from its start. The rest is its piece's
+  // integral less the lower end's, which loses the digits the offset has over the rest: where
+  // the rest is within AVR_MEANS_FALLBACK of the offset, the trapezoid rule takes it.
+  avrPoint lo = ds > 0.0 ? p : q;
+  avrPoint hi = ds > 0.0 ? q : p;
+  vec4 head = avrPieceTexel(lo.Piece, 0); // X, Alpha, Slope, Tau
+  vec4 colorBefore = avrPieceTexel(lo.Piece, 1); // Color, TauBefore
+  vec4 colorSlope = avrPieceTexel(lo.Piece, 2); // ColorSlope, EndTau
+  float nextX = avrPieceTexel(lo.Piece + 1, 0).x;
+  vec4 nextBefore = vec4(avrPieceTexel(lo.Piece + 1, 3).rgb, avrPieceTexel(lo.Piece + 1, 1).a);
+  float rest = nextX - lo.Scalar;
+  float restTau;
+  vec3 restEmission;
+  if (rest <= AVR_MEANS_FALLBACK * abs(lo.Offset))
   {
-    vec4 qBefore = vec4(avrPieceTexel(q.Piece, 3).rgb, avrPieceTexel(q.Piece, 1).a);
-    vec4 pBefore = vec4(avrPieceTexel(p.Piece, 3).rgb, avrPieceTexel(p.Piece, 1).a);
-    dTau += qBefore.a - pBefore.a;
-    dEmission += qBefore.rgb - pBefore.rgb;
+    avrTrapezoidMeans(lo.Tau, lo.Color, colorSlope.a,
+      colorBefore.rgb + colorSlope.rgb * (nextX - head.x), restTau, restEmission);
+    restTau *= rest;
+    restEmission *= rest;
   }
-  tau = max(dTau / ds, 0.0);
-  emission = max(dEmission / ds, vec3(0.0));
+  else
+  {
+    restTau = nextBefore.a - colorBefore.a - lo.TauIntegral;
+    restEmission = nextBefore.rgb - avrPieceTexel(lo.Piece, 3).rgb - lo.EmissionIntegral;
+  }
+  vec4 lastBefore = vec4(avrPieceTexel(hi.Piece, 3).rgb, avrPieceTexel(hi.Piece, 1).a);
+  tau = max((restTau + (lastBefore.a - nextBefore.a) + hi.TauIntegral) / abs(ds), 0.0);
+  emission = max(
+    (restEmission + (lastBefore.rgb - nextBefore.rgb) + hi.EmissionIntegral) / abs(ds),
+    vec3(0.0));
 }
 
 // tau on a piece at s (alpha linear, clamped).

@@ -45,9 +45,8 @@ TRANSFER_KINDS = ("ramp", "spike", "opaque band", "sampled curve", "mostly empty
 # choose the texels VTK uploads.
 KNOWN_MISSES = {
     (28, 580): "CPU: a sampled curve, a step's estimate short of its error: 1.02 eps",
-    (30, 41): "CPU: a sampled curve, a step's estimate a sixth of its error: 1.66 eps",
-    (33, 172): "CPU: a sampled curve, as (30, 41): 1.63 eps",
-    (33, 232): "CPU: a ramp, as (30, 41): 1.47 eps",
+    (33, 172): "CPU: a sampled curve, a step's estimate a sixth of its error: 1.63 eps",
+    (33, 232): "CPU: a ramp, as (33, 172): 1.21 eps",
 }
 if not adaptivevolume.COMPILED:
     KNOWN_MISSES.update({
@@ -57,14 +56,18 @@ if not adaptivevolume.COMPILED:
                   "77 rays",
     })
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
-# past colour knots unseen, rays entering an alpha = 1 band in one thick step, and kinks of s
-# near a step's start where tau changes fast; on the GL path, pixels that got no fragment (a ray
+# past colour knots unseen, rays entering an alpha = 1 band in one thick step, kinks of s
+# near a step's start where tau changes fast, s nearly still at a knot far into a piece (the
+# segment means' difference losing its digits), and a sampled curve whose long step's estimate
+# saw a sixth of its error, which keeps epsilon since no doubling follows a refusal (the steps
+# changed, not the estimate: (30, 41)); on the GL path, pixels that got no fragment (a ray
 # grazing the box's outline or clipping its corner, cameras inside slabs two points thick whose
 # rays leave the box before VTK's cap, an inside camera's corner pixel) and int8's -128 texel.
 ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (3, 62), (4, 525), (4, 638), (5, 473),
                (5, 557), (5, 945), (6, 356), (6, 485), (6, 952), (7, 691), (7, 844), (7, 872),
                (7, 904), (8, 182), (8, 295), (9, 216), (10, 376), (12, 965),
-               (1, 426), (2, 256), (2, 718), (2, 862), (2, 971), (3, 123), (1, 912), (2, 604))
+               (1, 426), (2, 256), (2, 718), (2, 862), (2, 971), (3, 123), (1, 912), (2, 604),
+               (1, 111), (4, 510), (29, 494), (32, 133), (30, 41))
 
 
 def random_field(rng, dims):
