@@ -267,13 +267,6 @@ bool colorKnotIn(const Scene& scene, double lo, double hi, int loPiece, int hiPi
     scene.Index->ColorKnotsThrough(hiPiece) != scene.Index->ColorKnotsThrough(loPiece);
 }
 
-// The colour at the scalar s of the piece \p piece.
-glm::dvec3 colorOnPiece(const TransferFunction& transfer, int piece, double s)
-{
-  const TransferFunction::Piece& at = transfer.GetPieces()[piece];
-  return at.Color + at.ColorSlope * (s - at.X);
-}
-
 // How far the colour at the scalar s, of the piece \p piece, lies from the line through the
 // colours of the samples low and high (their piece's line where their scalars are one): the
 // largest channel. Over the samples' run the segment integrates the colour exactly; past it
@@ -285,7 +278,7 @@ double colorBend(const TransferFunction& transfer, const TransferFunction::Point
   const glm::dvec3 slope =
     run > 0.0 ? (high.Color - low.Color) / run : transfer.GetPieces()[high.Piece].ColorSlope;
   const glm::dvec3 bend =
-    glm::abs(colorOnPiece(transfer, piece, s) - high.Color - slope * (s - high.Scalar));
+    glm::abs(transfer.ColorOnPiece(piece, s) - high.Color - slope * (s - high.Scalar));
   return std::max(bend.x, std::max(bend.y, bend.z));
 }
 
@@ -325,8 +318,8 @@ double straddleTau(const Scene& scene, double d, double depth, double deviation,
     return Infinity;
   }
   const std::vector<TransferFunction::Piece>& pieces = scene.Transfer->GetPieces();
-  const glm::dvec3 colorLo = colorOnPiece(*scene.Transfer, loPiece, lo);
-  const glm::dvec3 colorHi = colorOnPiece(*scene.Transfer, hiPiece, hi);
+  const glm::dvec3 colorLo = scene.Transfer->ColorOnPiece(loPiece, lo);
+  const glm::dvec3 colorHi = scene.Transfer->ColorOnPiece(hiPiece, hi);
   glm::dvec3 least = glm::min(colorLo, colorHi), most = glm::max(colorLo, colorHi);
   double steepest = pieces[loPiece].TauSlope;
   glm::dvec3 steepestColor = glm::abs(pieces[loPiece].ColorSlope);

@@ -675,8 +675,8 @@ void TransferFunction::SegmentMeans(
   glm::dvec3 restEmission;
   if (rest <= AVR_MEANS_FALLBACK * std::abs(lo.Offset))
   {
-    this->TrapezoidMeans(lo.Tau, lo.Color, piece.EndTau,
-      piece.Color + piece.ColorSlope * (next.X - piece.X), restTau, restEmission);
+    this->TrapezoidMeans(
+      lo.Tau, lo.Color, piece.EndTau, this->ColorOnPiece(lo.Piece, next.X), restTau, restEmission);
     restTau *= rest;
     restEmission *= rest;
   }

@@ -284,6 +284,13 @@ public:
     return holds ? hint : this->PieceOf(s);
   }
 
+  /// The colour at the scalar s of the piece \p piece (past its ends too: its line).
+  glm::dvec3 ColorOnPiece(int piece, double s) const
+  {
+    const Piece& at = this->Pieces[piece];
+    return at.Color + at.ColorSlope * (s - at.X);
+  }
+
   /// The means of tau and of C tau over the scalars from p to q: what a segment of a ray along
   /// which s runs linearly from p to q absorbs and emits per unit length.
   void SegmentMeans(const Point& p, const Point& q, double& tau, glm::dvec3& emission) const;

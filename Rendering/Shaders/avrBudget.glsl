@@ -192,12 +192,6 @@ bool avrColorKnotIn(float lo, float hi, int loPiece, int hiPiece)
   return lo < hi && avrPieceTexel(hiPiece, 4).z != avrPieceTexel(loPiece, 4).z;
 }
 
-// The colour at the scalar s of the piece piece.
-vec3 avrColorOnPiece(int piece, float s)
-{
-  return avrPieceTexel(piece, 1).rgb +
-    avrPieceTexel(piece, 2).rgb * (s - avrPieceTexel(piece, 0).x);
-}
 
 // How far the colour at the scalar s, of the piece piece, lies from the line through the
 // colours of the samples low and high (their piece's line where their scalars are one): the

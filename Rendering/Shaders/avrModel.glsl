@@ -399,6 +399,13 @@ avrPoint avrTransferAt(float s)
   return p;
 }
 
+// The colour at the scalar s of the piece piece (past its ends too: its line).
+vec3 avrColorOnPiece(int piece, float s)
+{
+  return avrPieceTexel(piece, 1).rgb +
+    avrPieceTexel(piece, 2).rgb * (s - avrPieceTexel(piece, 0).x);
+}
+
 // The means of tau and C tau over a run within one piece from tau and C at its ends: the
 // trapezoid rule in s, corrected by its leading error term (Euler-Maclaurin, -ds (f'(q) -
 // f'(p)) / 12: where 1 - alpha runs linearly, ds tau' is u dtau^2 at either end to first order,
@@ -449,25 +456,23 @@ void avrSegmentMeans(avrPoint p, avrPoint q, out float tau, out vec3 emission)
   // the rest is within AVR_MEANS_FALLBACK of the offset, the trapezoid rule takes it.
   avrPoint lo = ds > 0.0 ? p : q;
   avrPoint hi = ds > 0.0 ? q : p;
-  vec4 head = avrPieceTexel(lo.Piece, 0); // X, Alpha, Slope, Tau
-  vec4 colorBefore = avrPieceTexel(lo.Piece, 1); // Color, TauBefore
-  vec4 colorSlope = avrPieceTexel(lo.Piece, 2); // ColorSlope, EndTau
   float nextX = avrPieceTexel(lo.Piece + 1, 0).x;
+  vec4 loBefore = vec4(avrPieceTexel(lo.Piece, 3).rgb, avrPieceTexel(lo.Piece, 1).a);
   vec4 nextBefore = vec4(avrPieceTexel(lo.Piece + 1, 3).rgb, avrPieceTexel(lo.Piece + 1, 1).a);
   float rest = nextX - lo.Scalar;
   float restTau;
   vec3 restEmission;
   if (rest <= AVR_MEANS_FALLBACK * abs(lo.Offset))
   {
-    avrTrapezoidMeans(lo.Tau, lo.Color, colorSlope.a,
-      colorBefore.rgb + colorSlope.rgb * (nextX - head.x), restTau, restEmission);
+    avrTrapezoidMeans(lo.Tau, lo.Color, avrPieceTexel(lo.Piece, 2).a, // EndTau
+      avrColorOnPiece(lo.Piece, nextX), restTau, restEmission);
     restTau *= rest;
     restEmission *= rest;
   }
   else
   {
-    restTau = nextBefore.a - colorBefore.a - lo.TauIntegral;
-    restEmission = nextBefore.rgb - avrPieceTexel(lo.Piece, 3).rgb - lo.EmissionIntegral;
+    restTau = nextBefore.a - loBefore.a - lo.TauIntegral;
+    restEmission = nextBefore.rgb - loBefore.rgb - lo.EmissionIntegral;
   }
   vec4 lastBefore = vec4(avrPieceTexel(hi.Piece, 3).rgb, avrPieceTexel(hi.Piece, 1).a);
   tau = max((restTau + (lastBefore.a - nextBefore.a) + hi.TauIntegral) / abs(ds), 0.0);
