@@ -110,8 +110,8 @@
 // end's piece) below this fraction of its ends' offsets into the piece takes the trapezoid
 // rule in s, corrected by its leading error term (TransferFunction::SegmentMeans), where the
 // difference of the integrals would lose the digits it is divided by (in float, 6e-8 / 1e-2
-// relative at most). The C++ takes the same
-// fraction, so that both paths judge the same steps alike. Measured: at 1e-3, GL and CPU took
+// relative at most). The C++ takes the same fraction, so that both paths judge the same
+// steps alike. Measured: at 1e-3, GL and CPU took
 // the same steps on 92% of Marschner-Lobb's rays, at 1e-2 on 97%.
 #define AVR_MEANS_FALLBACK 1e-2
 

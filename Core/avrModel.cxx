@@ -623,7 +623,7 @@ TransferFunction::Point TransferFunction::At(double s, int hint) const
   p.Piece = this->PieceOf(s, hint);
   const Piece& piece = this->Pieces[p.Piece];
   p.Offset = s - piece.X;
-  p.Color = piece.Color + piece.ColorSlope * p.Offset;
+  p.Color = this->ColorOnPiece(p.Piece, s);
   this->PieceIntegrals(piece, p.Offset, p.Tau, p.TauIntegral, p.EmissionIntegral);
   return p;
 }
