@@ -10,13 +10,17 @@ foreach (test IN ITEMS TestAdaptiveVolumeMapper TestBricks TestIntegratorAPI)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination};AdaptiveVolume_MRI_DIR=${AdaptiveVolume_MRI_DIR}")
 endforeach ()
 
-# A short run of the random scenes (Testing/run-random-scenes.sh runs a thousand), and the
-# scenes that once missed epsilon.
+# A short run of the random scenes (Testing/run-random-scenes.sh runs a thousand), of others
+# seen along their axes, and the scenes that once missed epsilon.
 add_test(NAME AdaptiveVolumePython-TestRandomScenes
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --scenes 40)
+add_test(NAME AdaptiveVolumePython-TestRandomScenesAlongAxes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --axis
+    --seed 2 --scenes 20)
 add_test(NAME AdaptiveVolumePython-TestRandomScenesOnceMissed
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --once-missed)
 set_tests_properties(AdaptiveVolumePython-TestRandomScenes
+  AdaptiveVolumePython-TestRandomScenesAlongAxes
   AdaptiveVolumePython-TestRandomScenesOnceMissed PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 

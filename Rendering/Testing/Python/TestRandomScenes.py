@@ -11,7 +11,11 @@ must give finite premultiplied pixels (0 <= rgb <= alpha <= 1) and keep epsilon 
 epsilon + its float floor) on at least MIN_KEPT of the rays the reference covers.
 
     TestRandomScenes.py [--scenes N | --scene K | --cases S:K,... | --once-missed] [--seed S]
-                        [--pixels P] [--no-gl]
+                        [--pixels P] [--no-gl] [--axis]
+
+With --axis each scene is seen instead by a parallel camera down one of its axes (scene k: axis
+k mod 3, from its far side where k is even), where s runs along the chord within cells and
+bends only at cell faces.
 
 The tests run a few dozen scenes and those that once missed; Testing/run-random-scenes.sh runs
 a thousand.
@@ -55,6 +59,12 @@ if not adaptivevolume.COMPILED:
         (2, 604): "GL, Python variant: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of "
                   "77 rays",
     })
+# The same, seen along an axis (--axis): a spike where s bends at a cell face inside a pair
+# of samples on a steep piece, which the estimates do not see and no charge counts.
+AXIS_KNOWN_MISSES = {
+    (1, 756): "CPU: a spike, s bent at a cell face between two samples on a steep piece, the "
+              "segment 0.0023 too thick, the estimates 7e-5: 1.36 eps",
+}
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
 # past colour knots unseen, rays entering an alpha = 1 band in one thick step, kinks of s
 # near a step's start where tau changes fast, s nearly still at a knot far into a piece (the
@@ -176,6 +186,27 @@ def make_camera(rng, image):
                                             else "perspective")
 
 
+def axis_camera(image, index):
+    """A parallel camera down axis index mod 3 of the image, from its far side where index is
+    even."""
+    bounds = image.GetBounds()
+    centre = np.array([(bounds[2 * k] + bounds[2 * k + 1]) / 2 for k in range(3)])
+    radius = 0.5 * np.linalg.norm([bounds[2 * k + 1] - bounds[2 * k] for k in range(3)])
+    axis = index % 3
+    direction = np.zeros(3)
+    direction[axis] = 1.0 if index % 2 else -1.0
+    up = np.zeros(3)
+    up[(axis + 1) % 3] = 1.0
+    camera = vtkCamera()
+    camera.SetFocalPoint(*centre)
+    camera.SetPosition(*(centre + 3.0 * radius * direction))
+    camera.ParallelProjectionOn()
+    camera.SetParallelScale(0.6 * radius)
+    camera.SetViewUp(*up)
+    camera.SetClippingRange(1e-3 * radius, 10.0 * radius)
+    return camera, "parallel, along axis %d" % axis
+
+
 def judge(rgba, reference, covered, tolerance):
     """(rays off the premultiplied invariant, share of covered rays within tolerance, max error)."""
     finite = np.isfinite(rgba).all(axis=1)
@@ -214,13 +245,17 @@ class GLPath:
         return rgba, truncated, mapper.GetFallbackReason()
 
 
-def run_scene(index, seed, pixels, gl):
-    """Failures of scene index of seed, as lines of text (none when it passes)."""
+def run_scene(index, seed, pixels, gl, axis):
+    """Failures of scene index of seed, as lines of text (none when it passes); seen along an
+    axis where axis is true."""
     rng = np.random.default_rng([seed, index])
     image, type_name = make_image(rng)
     low, high = image.GetPointData().GetScalars().GetRange()
     prop, transfer = make_property(rng, low, high, min(image.GetSpacing()))
+    # Drawn either way, so that the scene's other draws stay its own.
     camera, view = make_camera(rng, image)
+    if axis:
+        camera, view = axis_camera(image, index)
     method = int(rng.choice((vtkAdaptiveVolumeMapper.COUPLED, vtkAdaptiveVolumeMapper.DECOUPLED)))
     cpu_tolerance = float(rng.choice(CPU_TOLERANCES))
     gl_tolerance = float(rng.choice(GL_TOLERANCES))
@@ -261,7 +296,10 @@ def main():
     parser.add_argument("--once-missed", action="store_true",
                         help="the scenes that once missed epsilon (ONCE_MISSED)")
     parser.add_argument("--no-gl", action="store_true", help="the CPU path only")
+    parser.add_argument("--axis", action="store_true",
+                        help="each scene seen along an axis (AXIS_KNOWN_MISSES apply)")
     args = parser.parse_args()
+    known_misses = AXIS_KNOWN_MISSES if args.axis else KNOWN_MISSES
     gl = None if args.no_gl else GLPath(args.pixels)
     start = time.time()
     failed, known, rays = 0, 0, 0
@@ -273,24 +311,25 @@ def main():
         indices = [args.scene] if args.scene is not None else range(args.scenes)
         scenes = [(args.seed, index) for index in indices]
     for seed, index in scenes:
-        failures, covered = run_scene(index, seed, args.pixels, gl)
+        failures, covered = run_scene(index, seed, args.pixels, gl, args.axis)
         rays += covered
-        miss = KNOWN_MISSES.get((seed, index))
+        miss = known_misses.get((seed, index))
         if miss is not None:
             known += 1
             print("KNOWN  scene %d (seed %d): %s; %s" % (
                 index, seed, miss, "missed again" if failures else
                 "not run (CPU path only)" if gl is None and miss.startswith("GL") else
-                "now passes: take it off KNOWN_MISSES"))
+                "now passes: take it off %s" % (
+                    "AXIS_KNOWN_MISSES" if args.axis else "KNOWN_MISSES")))
             continue
         failed += 1 if failures else 0
         for line in failures:
             print("FAILED " + line)
         sys.stdout.flush()
-    print("%d of %d random scenes (%s, %d covered rays, %s) passed in %.0f s, %d known "
+    print("%d of %d random scenes (%s%s, %d covered rays, %s) passed in %.0f s, %d known "
           "misses apart" % (len(scenes) - failed - known, len(scenes),
                             "listed" if args.cases or args.once_missed else
-                            "seed %d" % args.seed, rays,
+                            "seed %d" % args.seed, ", along axes" if args.axis else "", rays,
                             "CPU path only" if gl is None else "CPU and GL paths",
                             time.time() - start, known))
     return 1 if failed else 0
