@@ -289,42 +289,31 @@ bool sharpKnotAt(const Scene& scene, int piece)
     scene.Index->SharpKnotsThrough(piece) != scene.Index->SharpKnotsThrough(piece - 1);
 }
 
-// What a segment, d long and of optical depth \p depth, from the sample low to the sample high
-// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
-// tau), where s strays no farther than \p deviation from the chord, within [lo, hi] (of the
-// pieces loPiece and hiPiece):
-// - Along the chord its means are exact; only the weighting of its colour by attenuation is
-//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
-//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
-//   weighted by tau alone, moved by the gradient term. The weights differ by at most
-//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
-//   so the weighting is off by half the colour's range times that, and by the gradient term
-//   (measured: uncharged, 13 of 3,000 random scenes seen along an axis, where the chord's
-//   bound is nought within cells, missed epsilon, by up to 4.9 times).
-// - Off the chord, where it lies within the deviation of the sharp pieces (those between sharp
-//   knots, both of whose ends are sharp), tau and the colour differ from theirs on the chord
-//   by at most their steepest slopes times the deviation, tau by no more than the most tau
-//   there (\p reached), the colour by no more than its range; elsewhere s keeps to pieces that
-//   are not sharp, as between samples that straddle nothing (measured: without the colour's
-//   share, a colour edge crossed by a step where s strayed far from the chord missed
-//   epsilon = 0.001 by 1.09 times).
-// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
-double straddleTau(const Scene& scene, double d, double depth, double deviation, double reached,
-  const TransferFunction::Point& low, const TransferFunction::Point& high, double lo, double hi,
-  int loPiece, int hiPiece)
+// The steepest slopes of tau and of the colour over the scalars [lo, hi] (of the pieces loPiece
+// and hiPiece), the colour's range there, and the span of the sharp pieces within it (those
+// between sharp knots, both of whose ends are sharp): from lo where its piece may be sharp,
+// else from the first sharp knot above it; likewise to hi (an empty span, First > Last, where
+// no sharp knot lies there). Measured: ended at the last sharp knot below hi even where hi's
+// piece is sharp, as it did before 2026-12-18, the straddle's charge left half a spike's run
+// across its peak out; the spike, the alpha = 1 band and MostlyEmpty take 4-7% more
+// evaluations since.
+struct RunSlopes
 {
-  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
-  {
-    return Infinity;
-  }
+  double Tau;
+  double Color;
+  double ColorRange;
+  double First;
+  double Last;
+};
+
+RunSlopes runSlopesOf(const Scene& scene, double lo, double hi, int loPiece, int hiPiece)
+{
   const std::vector<TransferFunction::Piece>& pieces = scene.Transfer->GetPieces();
   const glm::dvec3 colorLo = scene.Transfer->ColorOnPiece(loPiece, lo);
   const glm::dvec3 colorHi = scene.Transfer->ColorOnPiece(hiPiece, hi);
   glm::dvec3 least = glm::min(colorLo, colorHi), most = glm::max(colorLo, colorHi);
   double steepest = pieces[loPiece].TauSlope;
   glm::dvec3 steepestColor = glm::abs(pieces[loPiece].ColorSlope);
-  // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
-  // from the first sharp knot above it; likewise to hi.
   double first = sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1) ? lo : Infinity;
   double last = sharpKnotAt(scene, hiPiece) && sharpKnotAt(scene, hiPiece + 1) ? hi : -Infinity;
   for (int piece = loPiece + 1; piece <= hiPiece; ++piece)
@@ -337,21 +326,62 @@ double straddleTau(const Scene& scene, double d, double depth, double deviation,
     if (sharpKnotAt(scene, piece))
     {
       first = std::min(first, p.X);
-      last = p.X;
+      last = std::max(last, p.X);
     }
   }
-  const glm::dvec3 range = most - least, change = glm::abs(high.Color - low.Color);
-  const double colorRange = std::max(range.x, std::max(range.y, range.z));
-  const double weighting = 0.5 * colorRange * std::min(0.25 * depth * depth, 2.0) +
+  const glm::dvec3 range = most - least;
+  return RunSlopes{ steepest, std::max(steepestColor.x, std::max(steepestColor.y, steepestColor.z)),
+    std::max(range.x, std::max(range.y, range.z)), first, last };
+}
+
+// What a segment may be off by, per unit transmittance and length (a tau), where s leaves its
+// chord by \p deviation on the run's sharp pieces, over the share \p share of its length: tau
+// and the colour differ from theirs on the chord by at most their steepest slopes times how
+// far s lies from it, on average over that share no farther than the deviation's peak or its
+// mean over the whole chord, whichever is less; tau by no more than the most tau there
+// (\p reached), the colour by no more than its range; tau's share by no more than
+// \p tauChange either (a bound found otherwise, or infinity).
+double offChordTau(const RunSlopes& run, const ChordDeviation& deviation, double share,
+  double reached, double tauChange)
+{
+  const double distance = std::min(share * deviation.Peak(), deviation.Mean());
+  return std::min(std::min(share * reached, run.Tau * distance), tauChange) +
+    reached * std::min(share * run.ColorRange, run.Color * distance);
+}
+
+// What a segment, d long and of optical depth \p depth, from the sample low to the sample high
+// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
+// tau), where s strays no farther than \p deviation from the chord, within [lo, hi] (of the
+// pieces loPiece and hiPiece):
+// - Along the chord its means are exact; only the weighting of its colour by attenuation is
+//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
+//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
+//   weighted by tau alone, moved by the gradient term. The weights differ by at most
+//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
+//   so the weighting is off by half the colour's range times that, and by the gradient term
+//   (measured: uncharged, 13 of 3,000 random scenes seen along an axis, where the chord's
+//   bound is nought within cells, missed epsilon, by up to 4.9 times).
+// - Off the chord, over the share of the run that its sharp pieces span (offChordTau);
+//   elsewhere s keeps to pieces that are not sharp, as between samples that straddle nothing
+//   (measured: without the colour's share, a colour edge crossed by a step where s strayed
+//   far from the chord missed epsilon = 0.001 by 1.09 times).
+// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
+double straddleTau(const Scene& scene, double d, double depth, const ChordDeviation& deviation,
+  double reached, const TransferFunction::Point& low, const TransferFunction::Point& high,
+  double lo, double hi, int loPiece, int hiPiece)
+{
+  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
+  {
+    return Infinity;
+  }
+  const RunSlopes run = runSlopesOf(scene, lo, hi, loPiece, hiPiece);
+  const glm::dvec3 change = glm::abs(high.Color - low.Color);
+  const double weighting = 0.5 * run.ColorRange * std::min(0.25 * depth * depth, 2.0) +
     std::abs(gradientWeight(depth, -std::expm1(-depth))) *
       std::max(change.x, std::max(change.y, change.z));
   const double stretch =
-    std::min(1.0, (last - first + 2.0 * deviation) / (high.Scalar - low.Scalar));
-  const double colorSlope = std::max(steepestColor.x, std::max(steepestColor.y, steepestColor.z));
-  return weighting / d +
-    stretch *
-    (std::min(reached, steepest * deviation) +
-      reached * std::min(colorRange, colorSlope * deviation));
+    std::min(1.0, (run.Last - run.First + 2.0 * deviation.Peak()) / (high.Scalar - low.Scalar));
+  return weighting / d + offChordTau(run, deviation, stretch, reached, Infinity);
 }
 
 // What s may do between the neighbouring samples u and v, a distance d apart at the index points gu
@@ -418,26 +448,60 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
   int fromPiece = low.Piece;
   double to = high.Scalar;
   int toPiece = high.Piece;
-  double straddle = 0.0;
+  double offChord = 0.0; // what the pair's segment may be off by, per unit length
   if (blocks.Sharp)
   {
     // Where s may stray near sharp knots: within the chord's bound too.
-    const double deviation = Volume::LineDeviation(block, direction, gu, gv, d);
-    const double lo = std::max(reachLo, low.Scalar - deviation);
-    const double hi = std::min(reachHi, high.Scalar + deviation);
+    const ChordDeviation deviation = Volume::LineDeviation(block, direction, gu, gv, d);
+    const double lo = std::max(reachLo, low.Scalar - deviation.Peak());
+    const double hi = std::min(reachHi, high.Scalar + deviation.Peak());
     const int loPiece = transfer.PieceOf(lo, low.Piece);
     const int hiPiece = transfer.PieceOf(hi, high.Piece);
+    const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
+    const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
     if (straddles)
     {
-      straddle = straddleTau(scene, d, depth, deviation, transfer.MaxTau(lo, hi, loPiece, hiPiece),
+      offChord = straddleTau(scene, d, depth, deviation, transfer.MaxTau(lo, hi, loPiece, hiPiece),
         low, high, lo, hi, loPiece, hiPiece);
-      if (std::isinf(straddle))
+      if (std::isinf(offChord))
       {
         return Infinity;
       }
     }
-    const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
-    const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
+    else if (deviation.Kinks > 0.0)
+    {
+      // Where s bends at a cell face between the samples, the estimates, which compare the
+      // chords through the step's samples, need not see it: on sharp pieces what it may change
+      // is charged; its bend within cells they see, as a smooth s's (measured: a spike seen
+      // along an axis, tau steep on the run, s bent at a face in the second pair: its segment
+      // 0.0023 too thick, the estimates 7e-5; the ray missed epsilon = 0.001 by 1.36 times;
+      // two of 8,000 random scenes never run before missed by 1.3 and 1.08 times; charged, the
+      // spike and ch2Band take 9% more evaluations, MostlyEmpty 15%, the alpha = 1 band 20%).
+      // A run of more than one piece holds a sharp one only where it holds a sharp knot;
+      // where it holds too many to look through, the most tau there bounds both shares.
+      if (hiPiece - loPiece <= AVR_STRADDLE_PIECES)
+      {
+        const RunSlopes run = runSlopesOf(scene, lo, hi, loPiece, hiPiece);
+        if (run.First <= run.Last)
+        {
+          // On one piece tau is monotone in s: s off the chord by at most K changes the
+          // integral of tau over the pair by at most 2 K |tau(hi) - tau(lo)| over the run of
+          // the samples' s, per unit length (less than the steepest slope's bound where tau is
+          // convex in s, as up to an alpha = 1 band).
+          const double tauChange = loPiece == hiPiece && high.Scalar > low.Scalar
+            ? 2.0 * deviation.Kinks *
+              std::abs(transfer.TauOnPiece(hiPiece, hi) - transfer.TauOnPiece(loPiece, lo)) /
+              (high.Scalar - low.Scalar)
+            : Infinity;
+          offChord = offChordTau(run, ChordDeviation{ 0.0, deviation.Kinks }, 1.0,
+            transfer.MaxTau(lo, hi, loPiece, hiPiece), tauChange);
+        }
+      }
+      else if (under || over)
+      {
+        offChord = 2.0 * transfer.MaxTau(lo, hi, loPiece, hiPiece);
+      }
+    }
     if (under)
     {
       from = lo;
@@ -490,7 +554,7 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
     }
   }
   hidden = beyond(transfer, hidden, from, low.Scalar, fromPiece, low.Piece, seen);
-  return straddle + beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
+  return offChord + beyond(transfer, hidden, high.Scalar, to, high.Piece, toPiece, seen);
 }
 
 // The light the samples of the step [t, t + h] may hide, per unit transmittance: what s may
@@ -528,20 +592,23 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h, const
   const int abovePiece = scene.Transfer->PieceOf(above, high.Piece);
   // Near sharp knots s keeps within the chord's bound of the samples' run, which holds each
   // pair's (their lengths are the step's halves, the cell faces they cross the step's at most):
-  // where no sharp knot lies there either, no pair straddles one or may reach one unseen. (It
-  // decides nothing the pairs' tests would not: the GLSL leaves it out, as on llvmpipe its
-  // code cost the sharp scenes' frames 2-4% more than it saved; on the CPU it saves 1-9%.)
+  // where no sharp knot lies there either, nor does it lie within a sharp piece, no pair
+  // straddles one, may reach one unseen or bend on a sharp piece. (It decides nothing the
+  // pairs' tests would not: the GLSL leaves it out, as on llvmpipe its code cost the sharp
+  // scenes' frames 2-4% more than it saved; on the CPU it saves 1-9%.)
   bool sharpReach = blocks.Sharp;
   if (sharpReach && !undefined)
   {
     const double deviation =
-      Volume::LineDeviation(blocks.Range, ray.IndexDirection, g0, g1, 0.5 * h);
+      Volume::LineDeviation(blocks.Range, ray.IndexDirection, g0, g1, 0.5 * h).Peak();
     const double lo =
       std::min(low.Scalar, std::max(blocks.Range.MinScalar, low.Scalar - deviation));
     const double hi =
       std::max(high.Scalar, std::min(blocks.Range.MaxScalar, high.Scalar + deviation));
-    sharpReach = sharpKnotIn(scene, lo, hi, scene.Transfer->PieceOf(lo, low.Piece),
-      scene.Transfer->PieceOf(hi, high.Piece));
+    const int loPiece = scene.Transfer->PieceOf(lo, low.Piece);
+    const int hiPiece = scene.Transfer->PieceOf(hi, high.Piece);
+    sharpReach = sharpKnotIn(scene, lo, hi, loPiece, hiPiece) ||
+      (loPiece == hiPiece && sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1));
   }
   if (!undefined && !sharpReach && !onsetKnotIn(scene, below, above, belowPiece, abovePiece) &&
     !colorKnotIn(scene, below, above, belowPiece, abovePiece))

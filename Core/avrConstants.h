@@ -115,6 +115,13 @@
 // the same steps on 92% of Marschner-Lobb's rays, at 1e-2 on 97%.
 #define AVR_MEANS_FALLBACK 1e-2
 
+// Budget control: the mean over a chord of how far s may lie from it, as a share of the bound
+// on its peak (avr::Volume::LineDeviation): s - chord is the integral of s'' against a kernel
+// that vanishes at the ends, whose mean is 2/3 of its peak for the bend within cells (a
+// parabola's) and 1/2 for a kink at a face (a tent's).
+#define AVR_BEND_MEAN (2.0 / 3.0)
+#define AVR_KINK_MEAN 0.5
+
 // Edge length, in cells, of a block of the min-max grid (empty-space skipping and the guard).
 #define AVR_BLOCK_CELLS 4
 

@@ -275,20 +275,27 @@ double Volume::SampleIn(const T* values, const glm::dvec3& index) const
 }
 
 //------------------------------------------------------------------------------
-double Volume::LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
+ChordDeviation Volume::LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
   const glm::dvec3& from, const glm::dvec3& to, double d)
 {
   const glm::dvec3 w = glm::abs(direction);
-  double deviation = 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0;
+  ChordDeviation deviation{
+    2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0, 0.0
+  };
   for (int k = 0; k < 3; ++k)
   {
     const double faces = std::abs(FloorOf(to[k]) - FloorOf(from[k]));
     if (faces > 0.0)
     {
-      deviation += faces * blocks.MaxKink[k] * w[k] * d / 4.0;
+      deviation.Kinks += faces * blocks.MaxKink[k] * w[k] * d / 4.0;
     }
   }
-  return std::isnan(deviation) ? Infinity : deviation; // an unbounded block times zero
+  // An unbounded block times zero.
+  for (double* share : { &deviation.Bend, &deviation.Kinks })
+  {
+    *share = std::isnan(*share) ? Infinity : *share;
+  }
+  return deviation;
 }
 
 //------------------------------------------------------------------------------

@@ -6,6 +6,8 @@
 #ifndef avrModel_h
 #define avrModel_h
 
+#include "avrConstants.h"
+
 #include <glm/glm.hpp>
 
 #include <memory>
@@ -39,6 +41,19 @@ struct BlockRange
   double MaxSlope;    // bound on |ds/dt| along any unit-speed world-space line
   glm::dvec3 MaxKink; // bound on the jump of ds/di across a cell face normal to index axis i
   double MaxCross;    // bound on |d2s/di dj|, i != j, within the cells (index units)
+};
+
+/// How far s along a line may leave the chord between two of its points
+/// (Volume::LineDeviation): the bend's share within cells and the kinks' at the cell faces.
+struct ChordDeviation
+{
+  double Bend;
+  double Kinks;
+
+  /// The bound on |s - chord| anywhere along it.
+  double Peak() const { return this->Bend + this->Kinks; }
+  /// The bound on its mean over the chord.
+  double Mean() const { return AVR_BEND_MEAN * this->Bend + AVR_KINK_MEAN * this->Kinks; }
 };
 
 /// The types of scalars a Volume reads where they are.
@@ -141,7 +156,7 @@ public:
   /// slope's jump at each cell face it crosses. Within a cell s along a line is a cubic whose
   /// second derivative the cross differences bound (d2s/di2 = 0); at a face its slope jumps
   /// by a blend of the second differences there. Infinity where the blocks bound nothing.
-  static double LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
+  static ChordDeviation LineDeviation(const BlockRange& blocks, const glm::dvec3& direction,
     const glm::dvec3& from, const glm::dvec3& to, double d);
 
   /// Min-max grid over blocks of AVR_BLOCK_CELLS^3 cells.
@@ -295,6 +310,9 @@ public:
   /// which s runs linearly from p to q absorbs and emits per unit length.
   void SegmentMeans(const Point& p, const Point& q, double& tau, glm::dvec3& emission) const;
 
+  /// tau at the scalar s of the piece \p piece (monotone in s on it).
+  double TauOnPiece(int piece, double s) const;
+
   /// The largest tau over [lo, hi] (lo <= hi, of the pieces \p first and \p last): at an end,
   /// at a knot between, or the largest MaxTau of the pieces wholly inside (a sparse table: two
   /// look-ups).
@@ -305,7 +323,6 @@ public:
 private:
   static glm::dvec3 Evaluate3(const std::vector<Node>& nodes, bool clamp, double s);
   void BuildPieces();
-  double TauOnPiece(int piece, double s) const;
   // The means of tau and C tau over a run within one piece from tau and C at its ends.
   void TrapezoidMeans(double tauP, const glm::dvec3& colorP, double tauQ, const glm::dvec3& colorQ,
     double& tau, glm::dvec3& emission) const;

@@ -898,43 +898,57 @@ void PieceBins()
 
 //------------------------------------------------------------------------------
 // The bounds the guard reads. Volume::LineDeviation bounds how far s strays from the chord
-// between two points: it is reached exactly by the closed forms it is built from (the kink of
-// the trilinear x^2 at a face mid-segment, the parabola of x y along a diagonal), zero along an
-// axis within a cell, infinite across a node that is not finite, and never below the largest
-// gap, measured at 1,000 points, on 4,000 random segments (short and long, any direction)
-// through random fields on anisotropic grids. SceneIndex::LastSharpKnot names the knot the
-// secant aims at.
+// between two points, at its peak and on average: both are reached exactly by the closed forms
+// they are built from (the kink of the trilinear x^2 at a face mid-segment, a tent whose mean
+// is half its peak; the parabola of x y along a diagonal, whose mean is two thirds), zero
+// along an axis within a cell, infinite across a node that is not finite, and never below the
+// largest and the mean gap, measured at 1,000 points, on 4,000 random segments (short and long,
+// any direction) through random fields on anisotropic grids. SceneIndex::LastSharpKnot names
+// the knot the secant aims at.
 void GuardBounds()
 {
   const double roundOff = 1e-9;
-  // The largest |s - chord| from `from` along the index direction w for d, at 1,000 points.
-  auto gap = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
+  // The largest and the mean |s - chord| from `from` along the index direction w for d, at
+  // 1,000 points (the mean by the midpoint rule, within 1e-6 of the exact for these forms).
+  const double meanRoundOff = 1e-6;
+  auto gaps = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
     const double s0 = v.Sample(from), s1 = v.Sample(from + w * d);
-    double worst = 0.0;
-    for (int i = 1; i < 1000; ++i)
+    auto at = [&](
+                double f) { return std::abs(v.Sample(from + w * (f * d)) - (s0 + f * (s1 - s0))); };
+    double worst = 0.0, sum = 0.0;
+    for (int i = 0; i < 1000; ++i)
     {
-      const double f = i / 1000.0;
-      worst = std::max(worst, std::abs(v.Sample(from + w * (f * d)) - (s0 + f * (s1 - s0))));
+      worst = std::max(worst, at(i / 1000.0));
+      sum += at((i + 0.5) / 1000.0);
     }
-    return worst;
+    return glm::dvec2(worst, sum / 1000.0);
   };
-  auto bound = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
-    return Volume::LineDeviation(v.GetBlock({ 0, 0, 0 }), w, from, from + w * d, d);
+  auto bounds = [](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
+    const ChordDeviation b =
+      Volume::LineDeviation(v.GetBlock({ 0, 0, 0 }), w, from, from + w * d, d);
+    return glm::dvec2(b.Peak(), b.Mean());
+  };
+  auto bound = [&bounds](const Volume& v, const glm::dvec3& from, const glm::dvec3& w, double d) {
+    return bounds(v, from, w, d).x;
   };
   {
     const Volume kink = MakeVolume(glm::ivec3(5, 2, 2), glm::dvec3(0.0), glm::dvec3(1.0),
       [](const glm::dvec3& p) { return p.x * p.x; });
     const glm::dvec3 from(0.5, 0.5, 0.5), w(1.0, 0.0, 0.0);
-    const double g = gap(kink, from, w, 1.0), b = bound(kink, from, w, 1.0);
-    Check(std::abs(b - g) < roundOff, "x^2's kink mid-segment: the bound is the gap (0.5)", b, g);
+    const glm::dvec2 g = gaps(kink, from, w, 1.0), b = bounds(kink, from, w, 1.0);
+    Check(std::abs(b.x - g.x) < roundOff, "x^2's kink mid-segment: the bound is the gap (0.5)", b.x,
+      g.x);
+    Check(std::abs(b.y - g.y) < meanRoundOff, "and its mean the mean gap (0.25)", b.y, g.y);
   }
   {
     const Volume saddle = MakeVolume(glm::ivec3(3, 3, 2), glm::dvec3(0.0), glm::dvec3(1.0),
       [](const glm::dvec3& p) { return p.x * p.y; });
     const glm::dvec3 from(0.0, 0.0, 0.5), w(std::sqrt(0.5), std::sqrt(0.5), 0.0);
-    const double g = gap(saddle, from, w, std::sqrt(2.0)),
-                 b = bound(saddle, from, w, std::sqrt(2.0));
-    Check(std::abs(b - g) < roundOff, "x y along the diagonal: the bound is the gap (0.25)", b, g);
+    const glm::dvec2 g = gaps(saddle, from, w, std::sqrt(2.0)),
+                     b = bounds(saddle, from, w, std::sqrt(2.0));
+    Check(std::abs(b.x - g.x) < roundOff, "x y along the diagonal: the bound is the gap (0.25)",
+      b.x, g.x);
+    Check(std::abs(b.y - g.y) < meanRoundOff, "and its mean the mean gap (1/6)", b.y, g.y);
   }
   std::mt19937 random(11);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -964,7 +978,7 @@ void GuardBounds()
     const double h = bound(holed, glm::dvec3(1.2, 2.5, 0.7), glm::dvec3(0.6, 0.0, 0.8), 2.0);
     Check(std::isinf(h), "a node that is not finite in the block: no bound", h, 0.0);
   }
-  double worst = 0.0, tightest = 0.0;
+  double worst = 0.0, worstMean = 0.0, tightest = 0.0;
   int segments = 0;
   for (int n = 0; n < 40; ++n)
   {
@@ -985,12 +999,15 @@ void GuardBounds()
       if (glm::any(glm::lessThan(to, glm::dvec3(0.0))) || glm::any(glm::greaterThan(to, last)))
         continue;
       ++segments;
-      const double g = gap(v, from, w, d), b = bound(v, from, w, d);
-      worst = std::max(worst, g - b);
-      tightest = std::max(tightest, b > 0.0 ? g / b : 0.0);
+      const glm::dvec2 g = gaps(v, from, w, d), b = bounds(v, from, w, d);
+      worst = std::max(worst, g.x - b.x);
+      worstMean = std::max(worstMean, g.y - b.y);
+      tightest = std::max(tightest, b.x > 0.0 ? g.x / b.x : 0.0);
     }
   }
   Check(worst <= roundOff, "4,000 random segments: largest gap above the bound", worst, roundOff);
+  Check(
+    worstMean <= roundOff, "and the largest mean gap above the mean's bound", worstMean, roundOff);
   Check(
     tightest >= 0.5, "and the bound is no more than twice the largest gap on some", tightest, 0.5);
 

@@ -213,37 +213,28 @@ bool avrSharpKnotAt(int piece)
   return piece > 0 && avrPieceTexel(piece, 4).x != avrPieceTexel(piece - 1, 4).x;
 }
 
-// What a segment, d long and of optical depth depth, from the sample low to the sample high
-// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
-// tau), where s strays no farther than deviation from the chord, within [lo, hi] (of the
-// pieces loPiece and hiPiece):
-// - Along the chord its means are exact; only the weighting of its colour by attenuation is
-//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
-//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
-//   weighted by tau alone, moved by the gradient term. The weights differ by at most
-//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
-//   so the weighting is off by half the colour's range times that, and by the gradient term.
-// - Off the chord, where it lies within the deviation of the sharp pieces (those between sharp
-//   knots, both of whose ends are sharp), tau and the colour differ from theirs on the chord
-//   by at most their steepest slopes times the deviation, tau by no more than the most tau
-//   there (reached), the colour by no more than its range; elsewhere s keeps to pieces that
-//   are not sharp, as between samples that straddle nothing.
-// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
-float avrStraddleTau(float d, float depth, float deviation, float reached, avrPoint low,
-  avrPoint high, float lo, float hi, int loPiece, int hiPiece)
+// The steepest slopes of tau and of the colour over the scalars [lo, hi] (of the pieces loPiece
+// and hiPiece), the colour's range there, and the span of the sharp pieces within it (those
+// between sharp knots, both of whose ends are sharp): from lo where its piece may be sharp,
+// else from the first sharp knot above it; likewise to hi (an empty span, First > Last, where
+// no sharp knot lies there).
+struct avrRunSlopes
 {
-  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
-  {
-    return AVR_INFINITY;
-  }
+  float Tau;
+  float Color;
+  float ColorRange;
+  float First;
+  float Last;
+};
+
+avrRunSlopes avrRunSlopesOf(float lo, float hi, int loPiece, int hiPiece)
+{
   vec3 colorLo = avrColorOnPiece(loPiece, lo);
   vec3 colorHi = avrColorOnPiece(hiPiece, hi);
   vec3 least = min(colorLo, colorHi);
   vec3 most = max(colorLo, colorHi);
   float steepest = avrPieceTexel(loPiece, 8).w;
   vec3 steepestColor = abs(avrPieceTexel(loPiece, 2).rgb);
-  // The span of the sharp pieces within [lo, hi]: from lo where its piece may be sharp, else
-  // from the first sharp knot above it; likewise to hi.
   float first = avrSharpKnotAt(loPiece) && avrSharpKnotAt(loPiece + 1) ? lo : AVR_INFINITY;
   float last = avrSharpKnotAt(hiPiece) && avrSharpKnotAt(hiPiece + 1) ? hi : -AVR_INFINITY;
   for (int k = 1; k <= AVR_STRADDLE_PIECES; ++k)
@@ -262,19 +253,56 @@ float avrStraddleTau(float d, float depth, float deviation, float reached, avrPo
     {
       float x = avrPieceTexel(piece, 0).x;
       first = min(first, x);
-      last = x;
+      last = max(last, x);
     }
   }
   vec3 range = most - least;
+  return avrRunSlopes(steepest, max(steepestColor.x, max(steepestColor.y, steepestColor.z)),
+    max(range.x, max(range.y, range.z)), first, last);
+}
+
+// What a segment may be off by, per unit transmittance and length (a tau), where s leaves its
+// chord by deviation on the run's sharp pieces, over the share share of its length: tau and
+// the colour differ from theirs on the chord by at most their steepest slopes times how far s
+// lies from it, on average over that share no farther than the deviation's peak or its mean
+// over the whole chord, whichever is less; tau by no more than the most tau there (reached),
+// the colour by no more than its range; tau's share by no more than tauChange either (a bound
+// found otherwise, or AVR_INFINITY).
+float avrOffChordTau(avrRunSlopes run, avrChordDeviation deviation, float share, float reached,
+  float tauChange)
+{
+  float distance = min(share * avrDeviationPeak(deviation), avrDeviationMean(deviation));
+  return min(min(share * reached, run.Tau * distance), tauChange) +
+    reached * min(share * run.ColorRange, run.Color * distance);
+}
+
+// What a segment, d long and of optical depth depth, from the sample low to the sample high
+// (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
+// tau), where s strays no farther than deviation from the chord, within [lo, hi] (of the
+// pieces loPiece and hiPiece):
+// - Along the chord its means are exact; only the weighting of its colour by attenuation is
+//   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
+//   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
+//   weighted by tau alone, moved by the gradient term. The weights differ by at most
+//   f(depth) = integral over [0, depth] of |exp(-x) - absorbed / depth| <= depth^2 / 4 (and 2),
+//   so the weighting is off by half the colour's range times that, and by the gradient term.
+// - Off the chord, over the share of the run that its sharp pieces span (avrOffChordTau);
+//   elsewhere s keeps to pieces that are not sharp, as between samples that straddle nothing.
+// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
+float avrStraddleTau(float d, float depth, avrChordDeviation deviation, float reached,
+  avrPoint low, avrPoint high, float lo, float hi, int loPiece, int hiPiece)
+{
+  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
+  {
+    return AVR_INFINITY;
+  }
+  avrRunSlopes run = avrRunSlopesOf(lo, hi, loPiece, hiPiece);
   vec3 change = abs(high.Color - low.Color);
-  float colorRange = max(range.x, max(range.y, range.z));
-  float weighting = 0.5 * colorRange * min(0.25 * depth * depth, 2.0) +
+  float weighting = 0.5 * run.ColorRange * min(0.25 * depth * depth, 2.0) +
     abs(avrGradientWeight(depth, avrAbsorbed(depth))) * max(change.x, max(change.y, change.z));
-  float stretch = min(1.0, (last - first + 2.0 * deviation) / (high.Scalar - low.Scalar));
-  float colorSlope = max(steepestColor.x, max(steepestColor.y, steepestColor.z));
-  return weighting / d +
-    stretch *
-    (min(reached, steepest * deviation) + reached * min(colorRange, colorSlope * deviation));
+  float stretch = min(1.0,
+    (run.Last - run.First + 2.0 * avrDeviationPeak(deviation)) / (high.Scalar - low.Scalar));
+  return weighting / d + avrOffChordTau(run, deviation, stretch, reached, AVR_INFINITY);
 }
 #endif
 
@@ -334,27 +362,56 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, f
   int fromPiece = low.Piece;
   float to = high.Scalar;
   int toPiece = high.Piece;
-  float straddle = 0.0;
+  float offChord = 0.0; // what the pair's segment may be off by, per unit length
 #if AVR_SHARP_KNOTS
   if (blocks.Kind >= float(AVR_BLOCK_SHARP))
   {
     // Where s may stray near sharp knots: within the chord's bound too.
-    float deviation = avrLineDeviation(blocks, direction, gu, gv, d);
-    float lo = max(reachLo, low.Scalar - deviation);
-    float hi = min(reachHi, high.Scalar + deviation);
+    avrChordDeviation deviation = avrLineDeviation(blocks, direction, gu, gv, d);
+    float lo = max(reachLo, low.Scalar - avrDeviationPeak(deviation));
+    float hi = min(reachHi, high.Scalar + avrDeviationPeak(deviation));
     int loPiece = avrPieceOf(lo);
     int hiPiece = avrPieceOf(hi);
+    bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
+    bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
     if (straddles)
     {
-      straddle = avrStraddleTau(d, depth, deviation, avrMaxTau(lo, hi, loPiece, hiPiece), low,
+      offChord = avrStraddleTau(d, depth, deviation, avrMaxTau(lo, hi, loPiece, hiPiece), low,
         high, lo, hi, loPiece, hiPiece);
-      if (straddle >= AVR_INFINITY)
+      if (offChord >= AVR_INFINITY)
       {
         return AVR_INFINITY;
       }
     }
-    bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
-    bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
+    else if (deviation.Kinks > 0.0)
+    {
+      // Where s bends at a cell face between the samples, the estimates, which compare the
+      // chords through the step's samples, need not see it: on sharp pieces what it may change
+      // is charged; its bend within cells they see, as a smooth s's. A run of more than one
+      // piece holds a sharp one only where it holds a sharp knot; where it holds too many to
+      // look through, the most tau there bounds both shares.
+      if (hiPiece - loPiece <= AVR_STRADDLE_PIECES)
+      {
+        avrRunSlopes run = avrRunSlopesOf(lo, hi, loPiece, hiPiece);
+        if (run.First <= run.Last)
+        {
+          // On one piece tau is monotone in s: s off the chord by at most K changes the
+          // integral of tau over the pair by at most 2 K |tau(hi) - tau(lo)| over the run of
+          // the samples' s, per unit length.
+          float tauChange = loPiece == hiPiece && high.Scalar > low.Scalar
+            ? 2.0 * deviation.Kinks *
+              abs(avrTauOnPiece(hiPiece, hi) - avrTauOnPiece(loPiece, lo)) /
+              (high.Scalar - low.Scalar)
+            : AVR_INFINITY;
+          offChord = avrOffChordTau(run, avrChordDeviation(0.0, deviation.Kinks), 1.0,
+            avrMaxTau(lo, hi, loPiece, hiPiece), tauChange);
+        }
+      }
+      else if (under || over)
+      {
+        offChord = 2.0 * avrMaxTau(lo, hi, loPiece, hiPiece);
+      }
+    }
     if (under)
     {
       from = lo;
@@ -403,7 +460,7 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, f
   }
 #endif
   hidden = avrBeyond(hidden, from, low.Scalar, fromPiece, low.Piece, seen);
-  return straddle + avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
+  return offChord + avrBeyond(hidden, high.Scalar, to, high.Piece, toPiece, seen);
 #endif
 }
 

@@ -574,21 +574,39 @@ void avrUnionBlock(inout avrBlockRange r, ivec3 b0, ivec3 b1, ivec3 offset)
   r.MaxCross = max(r.MaxCross, bends.w);
 }
 
+// How far s along a line may leave the chord between two of its points (avrLineDeviation): the
+// bend's share within cells and the kinks' at the cell faces (avr::ChordDeviation).
+struct avrChordDeviation
+{
+  float Bend;
+  float Kinks;
+};
+
+// The bound on |s - chord| anywhere along it.
+float avrDeviationPeak(avrChordDeviation deviation)
+{
+  return deviation.Bend + deviation.Kinks;
+}
+
+// The bound on its mean over the chord.
+float avrDeviationMean(avrChordDeviation deviation)
+{
+  return AVR_BEND_MEAN * deviation.Bend + AVR_KINK_MEAN * deviation.Kinks;
+}
+
 // How far s may lie from the chord between the index points from and to, a distance d apart
 // along the index-space direction (per unit of d), within the blocks (avr::Volume::
 // LineDeviation): the chord's bend over its length plus a quarter of the slope's jump at each
 // cell face it crosses; AVR_INFINITY where the blocks bound nothing.
-float avrLineDeviation(avrBlockRange blocks, vec3 direction, vec3 from, vec3 to, float d)
+avrChordDeviation avrLineDeviation(avrBlockRange blocks, vec3 direction, vec3 from, vec3 to, float d)
 {
   vec3 w = abs(direction);
   vec3 faces = abs(floor(to) - floor(from));
-  if (blocks.MaxCross >= AVR_NO_SLOPE_BOUND ||
-    any(greaterThan(faces * step(AVR_NO_SLOPE_BOUND, blocks.MaxKink), vec3(0.0))))
-  {
-    return AVR_INFINITY;
-  }
-  return 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0 +
-    dot(faces * blocks.MaxKink, w) * d / 4.0;
+  bool unbent = blocks.MaxCross < AVR_NO_SLOPE_BOUND;
+  bool unkinked = !any(greaterThan(faces * step(AVR_NO_SLOPE_BOUND, blocks.MaxKink), vec3(0.0)));
+  return avrChordDeviation(
+    unbent ? 2.0 * blocks.MaxCross * (w.x * w.y + w.x * w.z + w.y * w.z) * d * d / 8.0 : AVR_INFINITY,
+    unkinked ? dot(faces * blocks.MaxKink, w) * d / 4.0 : AVR_INFINITY);
 }
 
 // The blocks the index-space box [lo, hi] overlaps: at most two per axis, written out, a wider

@@ -19,9 +19,13 @@ add_test(NAME AdaptiveVolumePython-TestRandomScenesAlongAxes
     --seed 2 --scenes 20)
 add_test(NAME AdaptiveVolumePython-TestRandomScenesOnceMissed
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --once-missed)
+add_test(NAME AdaptiveVolumePython-TestRandomScenesOnceMissedAlongAxes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomScenes.py" --once-missed
+    --axis)
 set_tests_properties(AdaptiveVolumePython-TestRandomScenes
   AdaptiveVolumePython-TestRandomScenesAlongAxes
-  AdaptiveVolumePython-TestRandomScenesOnceMissed PROPERTIES
+  AdaptiveVolumePython-TestRandomScenesOnceMissed
+  AdaptiveVolumePython-TestRandomScenesOnceMissedAlongAxes PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
 
 # The Python examples run as documented (on VTK from PyPI too: run-pypi-tests.sh).

@@ -51,6 +51,8 @@ KNOWN_MISSES = {
     (28, 580): "CPU: a sampled curve, a step's estimate short of its error: 1.02 eps",
     (33, 172): "CPU: a sampled curve, a step's estimate a sixth of its error: 1.63 eps",
     (33, 232): "CPU: a ramp, as (33, 172): 1.21 eps",
+    (46, 395): "CPU: a sampled curve, no knot sharp, a long step whose s bends at cell faces "
+               "between its samples: the estimates 9e-5 of optical depth, the error 0.01: 2.0 eps",
 }
 if not adaptivevolume.COMPILED:
     KNOWN_MISSES.update({
@@ -59,25 +61,26 @@ if not adaptivevolume.COMPILED:
         (2, 604): "GL, Python variant: int8 scalars reaching -128, as (1, 912): 0.089 on 11 of "
                   "77 rays",
     })
-# The same, seen along an axis (--axis): a spike where s bends at a cell face inside a pair
-# of samples on a steep piece, which the estimates do not see and no charge counts.
-AXIS_KNOWN_MISSES = {
-    (1, 756): "CPU: a spike, s bent at a cell face between two samples on a steep piece, the "
-              "segment 0.0023 too thick, the estimates 7e-5: 1.36 eps",
-}
+# The same, seen along an axis (--axis): none now.
+AXIS_KNOWN_MISSES = {}
 # Scenes that missed epsilon once and are kept, fixed, as cases (--once-missed): s straying
 # past colour knots unseen, rays entering an alpha = 1 band in one thick step, kinks of s
 # near a step's start where tau changes fast, s nearly still at a knot far into a piece (the
 # segment means' difference losing its digits), and a sampled curve whose long step's estimate
 # saw a sixth of its error, which keeps epsilon since no doubling follows a refusal (the steps
-# changed, not the estimate: (30, 41)); on the GL path, pixels that got no fragment (a ray
+# changed, not the estimate: (30, 41)), s bent at a cell face between two samples on a steep
+# piece ((44, 597), (49, 97)); on the GL path, pixels that got no fragment (a ray
 # grazing the box's outline or clipping its corner, cameras inside slabs two points thick whose
 # rays leave the box before VTK's cap, an inside camera's corner pixel) and int8's -128 texel.
 ONCE_MISSED = ((1, 212), (1, 344), (1, 943), (2, 167), (3, 62), (4, 525), (4, 638), (5, 473),
                (5, 557), (5, 945), (6, 356), (6, 485), (6, 952), (7, 691), (7, 844), (7, 872),
                (7, 904), (8, 182), (8, 295), (9, 216), (10, 376), (12, 965),
                (1, 426), (2, 256), (2, 718), (2, 862), (2, 971), (3, 123), (1, 912), (2, 604),
-               (1, 111), (4, 510), (29, 494), (32, 133), (30, 41))
+               (1, 111), (4, 510), (29, 494), (32, 133), (30, 41), (44, 597), (49, 97))
+# Seen along an axis (--axis --once-missed): the straddle's charge's first cases, and a spike
+# where s bent at a cell face between two samples on a steep piece, which the estimates do not
+# see, now charged.
+AXIS_ONCE_MISSED = ((1, 111), (4, 510), (8, 444), (1, 756))
 
 
 def random_field(rng, dims):
@@ -294,7 +297,8 @@ def main():
     parser.add_argument("--cases", help="these scenes only, as seed:index pairs separated by "
                         "commas")
     parser.add_argument("--once-missed", action="store_true",
-                        help="the scenes that once missed epsilon (ONCE_MISSED)")
+                        help="the scenes that once missed epsilon (ONCE_MISSED, with --axis "
+                        "AXIS_ONCE_MISSED)")
     parser.add_argument("--no-gl", action="store_true", help="the CPU path only")
     parser.add_argument("--axis", action="store_true",
                         help="each scene seen along an axis (AXIS_KNOWN_MISSES apply)")
@@ -304,7 +308,7 @@ def main():
     start = time.time()
     failed, known, rays = 0, 0, 0
     if args.once_missed:
-        scenes = list(ONCE_MISSED)
+        scenes = list(AXIS_ONCE_MISSED if args.axis else ONCE_MISSED)
     elif args.cases:
         scenes = [tuple(int(n) for n in case.split(":")) for case in args.cases.split(",")]
     else:
