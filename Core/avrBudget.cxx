@@ -351,8 +351,8 @@ double offChordTau(const RunSlopes& run, const ChordDeviation& deviation, double
 
 // What a segment, d long and of optical depth \p depth, from the sample low to the sample high
 // (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
-// tau), where s strays no farther than \p deviation from the chord, within [lo, hi] (of the
-// pieces loPiece and hiPiece):
+// tau), where s strays no farther than \p deviation from the chord, within a run of s whose
+// slopes are \p run's:
 // - Along the chord its means are exact; only the weighting of its colour by attenuation is
 //   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
 //   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
@@ -365,16 +365,9 @@ double offChordTau(const RunSlopes& run, const ChordDeviation& deviation, double
 //   elsewhere s keeps to pieces that are not sharp, as between samples that straddle nothing
 //   (measured: without the colour's share, a colour edge crossed by a step where s strayed
 //   far from the chord missed epsilon = 0.001 by 1.09 times).
-// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
-double straddleTau(const Scene& scene, double d, double depth, const ChordDeviation& deviation,
-  double reached, const TransferFunction::Point& low, const TransferFunction::Point& high,
-  double lo, double hi, int loPiece, int hiPiece)
+double straddleTau(double d, double depth, const ChordDeviation& deviation, double reached,
+  const RunSlopes& run, const TransferFunction::Point& low, const TransferFunction::Point& high)
 {
-  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
-  {
-    return Infinity;
-  }
-  const RunSlopes run = runSlopesOf(scene, lo, hi, loPiece, hiPiece);
   const glm::dvec3 change = glm::abs(high.Color - low.Color);
   const double weighting = 0.5 * run.ColorRange * std::min(0.25 * depth * depth, 2.0) +
     std::abs(gradientWeight(depth, -std::expm1(-depth))) *
@@ -459,30 +452,37 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
     const int hiPiece = transfer.PieceOf(hi, high.Piece);
     const bool under = sharpKnotIn(scene, lo, low.Scalar, loPiece, low.Piece);
     const bool over = sharpKnotIn(scene, high.Scalar, hi, high.Piece, hiPiece);
-    if (straddles)
+    // Where the samples straddle a sharp knot, what their segment may be off by; elsewhere,
+    // where s bends at a cell face between them, the estimates, which compare the chords
+    // through the step's samples, need not see it: on sharp pieces what it may change is
+    // charged; its bend within cells they see, as a smooth s's (measured: a spike seen along an
+    // axis, tau steep on the run, s bent at a face in the second pair: its segment 0.0023 too
+    // thick, the estimates 7e-5; the ray missed epsilon = 0.001 by 1.36 times; two of 8,000
+    // random scenes never run before missed by 1.3 and 1.08 times; charged, the spike and
+    // ch2Band take 9% more evaluations, MostlyEmpty 15%, the alpha = 1 band 20%). A run of more
+    // than one piece holds a sharp one only where it holds a sharp knot. Where the run holds
+    // more than AVR_STRADDLE_PIECES pieces past the first, too many to look through, a
+    // straddling pair's step is shortened, and a bent pair's charge is the most tau there,
+    // which bounds both shares.
+    if (straddles || deviation.Kinks > 0.0)
     {
-      offChord = straddleTau(scene, d, depth, deviation, transfer.MaxTau(lo, hi, loPiece, hiPiece),
-        low, high, lo, hi, loPiece, hiPiece);
-      if (std::isinf(offChord))
+      const double reached = transfer.MaxTau(lo, hi, loPiece, hiPiece);
+      if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
       {
-        return Infinity;
+        if (straddles)
+        {
+          return Infinity;
+        }
+        offChord = under || over ? 2.0 * reached : 0.0;
       }
-    }
-    else if (deviation.Kinks > 0.0)
-    {
-      // Where s bends at a cell face between the samples, the estimates, which compare the
-      // chords through the step's samples, need not see it: on sharp pieces what it may change
-      // is charged; its bend within cells they see, as a smooth s's (measured: a spike seen
-      // along an axis, tau steep on the run, s bent at a face in the second pair: its segment
-      // 0.0023 too thick, the estimates 7e-5; the ray missed epsilon = 0.001 by 1.36 times;
-      // two of 8,000 random scenes never run before missed by 1.3 and 1.08 times; charged, the
-      // spike and ch2Band take 9% more evaluations, MostlyEmpty 15%, the alpha = 1 band 20%).
-      // A run of more than one piece holds a sharp one only where it holds a sharp knot;
-      // where it holds too many to look through, the most tau there bounds both shares.
-      if (hiPiece - loPiece <= AVR_STRADDLE_PIECES)
+      else
       {
         const RunSlopes run = runSlopesOf(scene, lo, hi, loPiece, hiPiece);
-        if (run.First <= run.Last)
+        if (straddles)
+        {
+          offChord = straddleTau(d, depth, deviation, reached, run, low, high);
+        }
+        else if (run.First <= run.Last)
         {
           // On one piece tau is monotone in s: s off the chord by at most K changes the
           // integral of tau over the pair by at most 2 K |tau(hi) - tau(lo)| over the run of
@@ -493,13 +493,9 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
               std::abs(transfer.TauOnPiece(hiPiece, hi) - transfer.TauOnPiece(loPiece, lo)) /
               (high.Scalar - low.Scalar)
             : Infinity;
-          offChord = offChordTau(run, ChordDeviation{ 0.0, deviation.Kinks }, 1.0,
-            transfer.MaxTau(lo, hi, loPiece, hiPiece), tauChange);
+          offChord =
+            offChordTau(run, ChordDeviation{ 0.0, deviation.Kinks }, 1.0, reached, tauChange);
         }
-      }
-      else if (under || over)
-      {
-        offChord = 2.0 * transfer.MaxTau(lo, hi, loPiece, hiPiece);
       }
     }
     if (under)

@@ -278,8 +278,8 @@ float avrOffChordTau(avrRunSlopes run, avrChordDeviation deviation, float share,
 
 // What a segment, d long and of optical depth depth, from the sample low to the sample high
 // (by scalar) across a sharp knot may be off by, per unit transmittance and per unit length (a
-// tau), where s strays no farther than deviation from the chord, within [lo, hi] (of the
-// pieces loPiece and hiPiece):
+// tau), where s strays no farther than deviation from the chord, within a run of s whose
+// slopes are run's:
 // - Along the chord its means are exact; only the weighting of its colour by attenuation is
 //   not, as light comes from the front where tau is front-loaded. Its emission is a mean of
 //   the colour over the run weighted by tau exp(-optical depth so far), the segment's a mean
@@ -288,15 +288,9 @@ float avrOffChordTau(avrRunSlopes run, avrChordDeviation deviation, float share,
 //   so the weighting is off by half the colour's range times that, and by the gradient term.
 // - Off the chord, over the share of the run that its sharp pieces span (avrOffChordTau);
 //   elsewhere s keeps to pieces that are not sharp, as between samples that straddle nothing.
-// Infinity where [lo, hi] holds more than AVR_STRADDLE_PIECES pieces past the first.
 float avrStraddleTau(float d, float depth, avrChordDeviation deviation, float reached,
-  avrPoint low, avrPoint high, float lo, float hi, int loPiece, int hiPiece)
+  avrRunSlopes run, avrPoint low, avrPoint high)
 {
-  if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
-  {
-    return AVR_INFINITY;
-  }
-  avrRunSlopes run = avrRunSlopesOf(lo, hi, loPiece, hiPiece);
   vec3 change = abs(high.Color - low.Color);
   float weighting = 0.5 * run.ColorRange * min(0.25 * depth * depth, 2.0) +
     abs(avrGradientWeight(depth, avrAbsorbed(depth))) * max(change.x, max(change.y, change.z));
@@ -374,26 +368,33 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, f
     int hiPiece = avrPieceOf(hi);
     bool under = avrSharpKnotIn(lo, low.Scalar, loPiece, low.Piece);
     bool over = avrSharpKnotIn(high.Scalar, hi, high.Piece, hiPiece);
-    if (straddles)
+    // Where the samples straddle a sharp knot, what their segment may be off by; elsewhere,
+    // where s bends at a cell face between them, the estimates, which compare the chords
+    // through the step's samples, need not see it: on sharp pieces what it may change is
+    // charged; its bend within cells they see, as a smooth s's. A run of more than one piece
+    // holds a sharp one only where it holds a sharp knot. Where the run holds more than
+    // AVR_STRADDLE_PIECES pieces past the first, too many to look through, a straddling pair's
+    // step is shortened, and a bent pair's charge is the most tau there, which bounds both
+    // shares. Written once for both, as llvmpipe pays for each inlined copy.
+    if (straddles || deviation.Kinks > 0.0)
     {
-      offChord = avrStraddleTau(d, depth, deviation, avrMaxTau(lo, hi, loPiece, hiPiece), low,
-        high, lo, hi, loPiece, hiPiece);
-      if (offChord >= AVR_INFINITY)
+      float reached = avrMaxTau(lo, hi, loPiece, hiPiece);
+      if (hiPiece - loPiece > AVR_STRADDLE_PIECES)
       {
-        return AVR_INFINITY;
+        if (straddles)
+        {
+          return AVR_INFINITY;
+        }
+        offChord = under || over ? 2.0 * reached : 0.0;
       }
-    }
-    else if (deviation.Kinks > 0.0)
-    {
-      // Where s bends at a cell face between the samples, the estimates, which compare the
-      // chords through the step's samples, need not see it: on sharp pieces what it may change
-      // is charged; its bend within cells they see, as a smooth s's. A run of more than one
-      // piece holds a sharp one only where it holds a sharp knot; where it holds too many to
-      // look through, the most tau there bounds both shares.
-      if (hiPiece - loPiece <= AVR_STRADDLE_PIECES)
+      else
       {
         avrRunSlopes run = avrRunSlopesOf(lo, hi, loPiece, hiPiece);
-        if (run.First <= run.Last)
+        if (straddles)
+        {
+          offChord = avrStraddleTau(d, depth, deviation, reached, run, low, high);
+        }
+        else if (run.First <= run.Last)
         {
           // On one piece tau is monotone in s: s off the chord by at most K changes the
           // integral of tau over the pair by at most 2 K |tau(hi) - tau(lo)| over the run of
@@ -403,13 +404,9 @@ float avrHiddenTau(avrBlockRange blocks, vec3 direction, float d, float depth, f
               abs(avrTauOnPiece(hiPiece, hi) - avrTauOnPiece(loPiece, lo)) /
               (high.Scalar - low.Scalar)
             : AVR_INFINITY;
-          offChord = avrOffChordTau(run, avrChordDeviation(0.0, deviation.Kinks), 1.0,
-            avrMaxTau(lo, hi, loPiece, hiPiece), tauChange);
+          offChord =
+            avrOffChordTau(run, avrChordDeviation(0.0, deviation.Kinks), 1.0, reached, tauChange);
         }
-      }
-      else if (under || over)
-      {
-        offChord = 2.0 * avrMaxTau(lo, hi, loPiece, hiPiece);
       }
     }
     if (under)
