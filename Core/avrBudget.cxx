@@ -289,14 +289,19 @@ bool sharpKnotAt(const Scene& scene, int piece)
     scene.Index->SharpKnotsThrough(piece) != scene.Index->SharpKnotsThrough(piece - 1);
 }
 
+// Whether \p piece is sharp: both of its ends are sharp knots.
+bool sharpPiece(const Scene& scene, int piece)
+{
+  return sharpKnotAt(scene, piece) && sharpKnotAt(scene, piece + 1);
+}
+
 // The steepest slopes of tau and of the colour over the scalars [lo, hi] (of the pieces loPiece
 // and hiPiece), the colour's range there, and the span of the sharp pieces within it (those
 // between sharp knots, both of whose ends are sharp): from lo where its piece may be sharp,
 // else from the first sharp knot above it; likewise to hi (an empty span, First > Last, where
 // no sharp knot lies there). Measured: ended at the last sharp knot below hi even where hi's
-// piece is sharp, as it did before 2026-12-18, the straddle's charge left half a spike's run
-// across its peak out; the spike, the alpha = 1 band and MostlyEmpty take 4-7% more
-// evaluations since.
+// piece is sharp, the span left half a spike's run across its peak out of the straddle's
+// charge; charged, the spike, the alpha = 1 band and MostlyEmpty take 4-7% more evaluations.
 struct RunSlopes
 {
   double Tau;
@@ -314,8 +319,8 @@ RunSlopes runSlopesOf(const Scene& scene, double lo, double hi, int loPiece, int
   glm::dvec3 least = glm::min(colorLo, colorHi), most = glm::max(colorLo, colorHi);
   double steepest = pieces[loPiece].TauSlope;
   glm::dvec3 steepestColor = glm::abs(pieces[loPiece].ColorSlope);
-  double first = sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1) ? lo : Infinity;
-  double last = sharpKnotAt(scene, hiPiece) && sharpKnotAt(scene, hiPiece + 1) ? hi : -Infinity;
+  double first = sharpPiece(scene, loPiece) ? lo : Infinity;
+  double last = sharpPiece(scene, hiPiece) ? hi : -Infinity;
   for (int piece = loPiece + 1; piece <= hiPiece; ++piece)
   {
     const TransferFunction::Piece& p = pieces[piece];
@@ -463,7 +468,8 @@ double hiddenTau(const Scene& scene, const StepBlocks& blocks, const glm::dvec3&
     // than one piece holds a sharp one only where it holds a sharp knot. Where the run holds
     // more than AVR_STRADDLE_PIECES pieces past the first, too many to look through, a
     // straddling pair's step is shortened, and a bent pair's charge is the most tau there,
-    // which bounds both shares.
+    // which bounds both shares. (Testing first whether a bent pair is charged at all decides
+    // the same and saves nothing on the CPU; in the GLSL it cost 1-5%.)
     if (straddles || deviation.Kinks > 0.0)
     {
       const double reached = transfer.MaxTau(lo, hi, loPiece, hiPiece);
@@ -604,7 +610,7 @@ double hiddenLight(const Scene& scene, const Ray& ray, double t, double h, const
     const int loPiece = scene.Transfer->PieceOf(lo, low.Piece);
     const int hiPiece = scene.Transfer->PieceOf(hi, high.Piece);
     sharpReach = sharpKnotIn(scene, lo, hi, loPiece, hiPiece) ||
-      (loPiece == hiPiece && sharpKnotAt(scene, loPiece) && sharpKnotAt(scene, loPiece + 1));
+      (loPiece == hiPiece && sharpPiece(scene, loPiece));
   }
   if (!undefined && !sharpReach && !onsetKnotIn(scene, below, above, belowPiece, abovePiece) &&
     !colorKnotIn(scene, below, above, belowPiece, abovePiece))

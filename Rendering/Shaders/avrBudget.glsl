@@ -213,6 +213,12 @@ bool avrSharpKnotAt(int piece)
   return piece > 0 && avrPieceTexel(piece, 4).x != avrPieceTexel(piece - 1, 4).x;
 }
 
+// Whether piece is sharp: both of its ends are sharp knots.
+bool avrSharpPiece(int piece)
+{
+  return avrSharpKnotAt(piece) && avrSharpKnotAt(piece + 1);
+}
+
 // The steepest slopes of tau and of the colour over the scalars [lo, hi] (of the pieces loPiece
 // and hiPiece), the colour's range there, and the span of the sharp pieces within it (those
 // between sharp knots, both of whose ends are sharp): from lo where its piece may be sharp,
@@ -235,8 +241,8 @@ avrRunSlopes avrRunSlopesOf(float lo, float hi, int loPiece, int hiPiece)
   vec3 most = max(colorLo, colorHi);
   float steepest = avrPieceTexel(loPiece, 8).w;
   vec3 steepestColor = abs(avrPieceTexel(loPiece, 2).rgb);
-  float first = avrSharpKnotAt(loPiece) && avrSharpKnotAt(loPiece + 1) ? lo : AVR_INFINITY;
-  float last = avrSharpKnotAt(hiPiece) && avrSharpKnotAt(hiPiece + 1) ? hi : -AVR_INFINITY;
+  float first = avrSharpPiece(loPiece) ? lo : AVR_INFINITY;
+  float last = avrSharpPiece(hiPiece) ? hi : -AVR_INFINITY;
   for (int k = 1; k <= AVR_STRADDLE_PIECES; ++k)
   {
     int piece = loPiece + k;
